@@ -1,0 +1,101 @@
+cmake_minimum_required(VERSION 3.25)
+project(ver VERSION 0.1.0 DESCRIPTION "Two-phase porous material model with strength (VER)"
+        LANGUAGES CXX)
+
+option(VER_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(VER_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(VER_BUILD_CLI "Build the ver command-line tool" ON)
+option(VER_WERROR "Treat warnings as errors" OFF)
+set(VER_SANITIZE "" CACHE STRING "Sanitizers, e.g. address,undefined")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(VerWarnings)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(fmt REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# ---- the library: one object set, built as shared (ver::ver) and static (ver::ver_static)
+set(VER_MODULES common eos_module ep_module isv)
+set(VER_SOURCES "")
+set(VER_HEADERS "")
+foreach(module IN LISTS VER_MODULES)
+  file(GLOB module_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/${module}/*.cpp")
+  file(GLOB module_headers CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/${module}/*.hpp")
+  list(APPEND VER_SOURCES ${module_sources})
+  list(APPEND VER_HEADERS ${module_headers})
+endforeach()
+
+add_library(ver_objects OBJECT ${VER_SOURCES})
+target_include_directories(ver_objects PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ver>)
+target_link_libraries(ver_objects PUBLIC fmt::fmt Eigen3::Eigen)
+ver_set_warnings(ver_objects)
+
+add_library(ver SHARED $<TARGET_OBJECTS:ver_objects>)
+add_library(ver_static STATIC $<TARGET_OBJECTS:ver_objects>)
+foreach(lib ver ver_static)
+  target_include_directories(${lib} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ver>)
+  target_link_libraries(${lib} PUBLIC fmt::fmt Eigen3::Eigen)
+  target_compile_features(${lib} PUBLIC cxx_std_20)
+  ver_set_sanitizers(${lib})
+endforeach()
+set_target_properties(ver PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+set_target_properties(ver_static PROPERTIES OUTPUT_NAME ver)
+ver_set_sanitizers(ver_objects)
+add_library(ver::ver ALIAS ver)
+add_library(ver::ver_static ALIAS ver_static)
+
+# ---- command-line tool
+if(VER_BUILD_CLI)
+  find_package(CLI11 REQUIRED)
+  file(GLOB cli_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/driver_stub/cli/*.cpp")
+  add_executable(ver_cli ${cli_sources})
+  set_target_properties(ver_cli PROPERTIES OUTPUT_NAME ver)
+  target_link_libraries(ver_cli PRIVATE ver_static CLI11::CLI11)
+  ver_set_warnings(ver_cli)
+  ver_set_sanitizers(ver_cli)
+  install(TARGETS ver_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+if(VER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VER_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# ---- install and package: find_package(ver) gives ver::ver and ver::ver_static
+install(TARGETS ver ver_static EXPORT verTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ver)
+foreach(header IN LISTS VER_HEADERS)
+  file(RELATIVE_PATH rel "${PROJECT_SOURCE_DIR}" "${header}")
+  get_filename_component(rel_dir "${rel}" DIRECTORY)
+  install(FILES "${header}" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ver/${rel_dir})
+endforeach()
+install(FILES data/VP_data DESTINATION ${CMAKE_INSTALL_DATADIR}/ver)
+install(EXPORT verTargets NAMESPACE ver:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ver)
+configure_package_config_file(cmake/verConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/verConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ver)
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/verConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/verConfig.cmake" "${PROJECT_BINARY_DIR}/verConfigVersion.cmake"
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ver)

@@ -1,0 +1,13 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
+foreach(source IN LISTS test_sources)
+  get_filename_component(name "${source}" NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ver_static GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    VER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VER_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  ver_set_warnings(${name})
+  ver_set_sanitizers(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()
