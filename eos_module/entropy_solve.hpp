@@ -1,0 +1,63 @@
+// The one-dimensional solve behind both EOS forms.
+//
+// With the extra variables fixed, the thermal parts of the mixture energy (and of twice the
+// mixture temperature) are each a sum of two exponentials in the mixture entropy S:
+//   exp(l1 + k1 S) + exp(l2 + k2 S) = B,   k1, k2 > 0,
+// phase 1 with k1 = 1/(2 c cvg) (very steep for small c) and phase 2 with k2 = 1/(2 (1-c) cvs).
+// In log form g(S) = ln(sum) - ln B is convex and increasing, so Newton's method started at the
+// upper bracket end converges monotonically; the bracket [lo, hi] below is exact:
+//   hi: the larger term alone equals B; lo: both terms are at most B/2.
+// The iteration stops when max(k1, k2) |dS| (the relative change of the steeper phase
+// temperature) is below the tolerance or below the round-off floor of the residual.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ver::eos {
+
+struct EntropySolve {
+  double S = 0.0;
+  int iterations = 0;
+  bool converged = false;
+};
+
+inline EntropySolve solve_log_sum_exp(double l1, double k1, double l2, double k2, double lnB,
+                                      double tolerance, int max_iterations) {
+  constexpr double kLn2 = 0.69314718055994530942;
+  constexpr double kEps = std::numeric_limits<double>::epsilon();
+  double hi = std::min((lnB - l1) / k1, (lnB - l2) / k2);
+  double lo = std::min((lnB - kLn2 - l1) / k1, (lnB - kLn2 - l2) / k2);
+  double S = hi;
+  const double k_max = std::max(k1, k2);
+  EntropySolve r;
+  for (int it = 1; it <= max_iterations; ++it) {
+    const double x1 = l1 + k1 * S;
+    const double x2 = l2 + k2 * S;
+    const double m = std::max(x1, x2);
+    const double w1 = std::exp(x1 - m);
+    const double w2 = std::exp(x2 - m);
+    const double sum = w1 + w2;
+    const double g = m + std::log(sum) - lnB;
+    const double dg = (k1 * w1 + k2 * w2) / sum;
+    const double step = g / dg;
+    r.iterations = it;
+    // k_max |step| bounds the relative change of the steeper phase temperature; the floor is
+    // what the round-off of g (a few ulps of |m| + |lnB|) allows.
+    const double floor = 4.0 * kEps * (std::abs(m) + std::abs(lnB) + 1.0) * k_max / dg;
+    if (k_max * std::abs(step) <= std::max(tolerance, floor)) {
+      r.S = S - step;
+      r.converged = true;
+      return r;
+    }
+    (g > 0.0 ? hi : lo) = S;
+    double next = S - step;
+    if (!(next >= lo && next <= hi)) next = 0.5 * (lo + hi);  // safeguard: stay in the bracket
+    S = next;
+  }
+  r.S = S;
+  return r;
+}
+
+}  // namespace ver::eos

@@ -1,0 +1,160 @@
+#include "eos_module/mixture.hpp"
+
+#include <cmath>
+
+#include "eos_module/entropy_solve.hpp"
+#include "eos_module/phases.hpp"
+
+namespace ver::eos {
+namespace {
+
+bool finite_deviator(const Deviator5& d) {
+  for (double x : d)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+EosStatus check(double rho, double x, const MixtureIsv& isv) {
+  if (!(std::isfinite(rho) && rho > 0.0 && std::isfinite(x) && std::isfinite(isv.chi) &&
+        finite_deviator(isv.e) && finite_deviator(isv.lambda)))
+    return EosStatus::kBadInput;
+  if (!(isv.c > 0.0 && isv.c < 1.0 && isv.theta > 0.0 && isv.theta < 1.0))
+    return EosStatus::kFractionOutOfRange;
+  return EosStatus::kOk;
+}
+
+/// Exponents of the thermal terms: phase k contributes exp(l_k + k_k S) (see entropy_solve.hpp).
+struct ThermalTerms {
+  double l1, k1, l2, k2;
+};
+
+/// Terms of the temperatures: T1 = exp(l1 + k1 S), T2 = exp(l2 + k2 S).
+ThermalTerms temperature_terms(const MixtureConstants& k, const PhaseSplit& ph,
+                               const MixtureIsv& isv) {
+  const double c = isv.c;
+  const double m2 = 1.0 - c;
+  ThermalTerms t;
+  t.k1 = 1.0 / (2.0 * c * k.gas.cv);
+  t.k2 = 1.0 / (2.0 * m2 * k.solid.cv);
+  t.l1 = std::log(k.gas.T0) + (k.gas.gamma - 1.0) * std::log(ph.rho1 / k.gas.rho0) +
+         isv.chi * t.k1;
+  t.l2 = std::log(k.solid.T0) + k.solid.gamma * std::log(ph.rho2 / k.solid.rho0) -
+         isv.chi * t.k2;
+  return t;
+}
+
+}  // namespace
+
+PhaseSplit split(double rho, double S, const MixtureIsv& isv) {
+  const double c = isv.c, th = isv.theta;
+  PhaseSplit ph;
+  ph.rho1 = rho * c / th;
+  ph.rho2 = rho * (1.0 - c) / (1.0 - th);
+  ph.S1 = 0.5 * (S + isv.chi) / c;
+  ph.S2 = 0.5 * (S - isv.chi) / (1.0 - c);
+  for (int i = 0; i < 5; ++i)
+    ph.e2[i] = (1.0 - th) * (isv.e[i] - isv.lambda[i] * th) / (1.0 - c);  // eq. 6
+  ph.q2 = contract(ph.e2, ph.e2);
+  return ph;
+}
+
+namespace {
+
+Potential combine(const Potential& g, const Potential& s, double c, double r1, double r2) {
+  const double m2 = 1.0 - c;
+  Potential f;  // eq. 7 at fixed c, theta, chi, e_ij, lambda_ij
+  f.e = c * g.e + m2 * s.e;
+  f.e_r = c * r1 * g.e_r + m2 * r2 * s.e_r;
+  f.e_rr = c * r1 * r1 * g.e_rr + m2 * r2 * r2 * s.e_rr;
+  f.e_S = 0.5 * (g.e_S + s.e_S);
+  f.e_SS = 0.25 * (g.e_SS / c + s.e_SS / m2);
+  f.e_rS = 0.5 * (r1 * g.e_rS + r2 * s.e_rS);
+  return f;
+}
+
+}  // namespace
+
+Potential mixture_potential(const MixtureConstants& k, double rho, double S,
+                            const MixtureIsv& isv) {
+  const PhaseSplit ph = split(rho, S, isv);
+  return combine(gas_potential(k.gas, ph.rho1, ph.S1),
+                 solid_potential(k.solid, ph.rho2, ph.S2, ph.q2), isv.c, ph.rho1 / rho,
+                 ph.rho2 / rho);
+}
+
+MixturePoint evaluate(const MixtureConstants& k, double rho, double S, const MixtureIsv& isv) {
+  MixturePoint out;
+  out.rho = rho;
+  out.S = S;
+  out.status = check(rho, S, isv);
+  if (out.status != EosStatus::kOk) return out;
+  out.phases = split(rho, S, isv);
+  const PhaseSplit& ph = out.phases;
+  const Potential g = gas_potential(k.gas, ph.rho1, ph.S1);
+  const Potential s = solid_potential(k.solid, ph.rho2, ph.S2, ph.q2);
+  const Potential f = combine(g, s, isv.c, ph.rho1 / rho, ph.rho2 / rho);
+  out.e = f.e;
+  out.mix = thermo_from(f, rho);
+  out.gas = thermo_from(g, ph.rho1);
+  out.solid = thermo_from(s, ph.rho2);
+  out.G2 = solid_shear_modulus(k.solid, ph.rho2);
+  for (int i = 0; i < 5; ++i) out.s2[i] = 2.0 * out.G2 * ph.rho2 * ph.e2[i];  // eq. 13
+  const double s2_rho_e2 = 2.0 * out.G2 * ph.rho2 * ph.rho2 * ph.q2;
+  out.Pi0 = (out.solid.p - out.gas.p - s2_rho_e2) / rho;  // eq. 8
+  out.Psi = 0.5 * (out.gas.T - out.solid.T);
+  if (!(out.mix.cs2 > 0.0)) {
+    out.status = EosStatus::kImaginarySoundSpeed;
+  } else {
+    out.cs = std::sqrt(out.mix.cs2);
+  }
+  return out;
+}
+
+MixturePoint energy_form(const MixtureConstants& k, double rho, double e, const MixtureIsv& isv,
+                         const SolverOptions& options) {
+  MixturePoint out;
+  out.rho = rho;
+  out.e = e;
+  out.status = check(rho, e, isv);
+  if (out.status != EosStatus::kOk) return out;
+  const double c = isv.c;
+  const PhaseSplit ph = split(rho, 0.0, isv);
+  const ThermalTerms t = temperature_terms(k, ph, isv);
+  // Energy: e = cold + c cvg T1 + (1-c) cvs T2; the thermal terms are exp(l + ln(m cv) + k S).
+  const double cold_gas = -k.gas.cv * k.gas.T0;
+  const double cold_solid = solid_potential(k.solid, ph.rho2, 0.0, ph.q2).e -
+                            k.solid.cv * k.solid.T0 *
+                                std::exp(k.solid.gamma * std::log(ph.rho2 / k.solid.rho0));
+  const double B = e - (c * cold_gas + (1.0 - c) * cold_solid);
+  if (!(B > 0.0)) {
+    out.status = EosStatus::kBelowColdCurve;
+    return out;
+  }
+  const EntropySolve r = solve_log_sum_exp(t.l1 + std::log(c * k.gas.cv), t.k1,
+                                           t.l2 + std::log((1.0 - c) * k.solid.cv), t.k2,
+                                           std::log(B), options.tolerance,
+                                           options.max_iterations);
+  out = evaluate(k, rho, r.S, isv);
+  out.iterations = r.iterations;
+  if (!r.converged) out.status = EosStatus::kNoConvergence;
+  return out;
+}
+
+MixturePoint temperature_form(const MixtureConstants& k, double rho, double T,
+                              const MixtureIsv& isv, const SolverOptions& options) {
+  MixturePoint out;
+  out.rho = rho;
+  out.status = check(rho, T, isv);
+  if (out.status == EosStatus::kOk && !(T > 0.0)) out.status = EosStatus::kBadInput;
+  if (out.status != EosStatus::kOk) return out;
+  const PhaseSplit ph = split(rho, 0.0, isv);
+  const ThermalTerms t = temperature_terms(k, ph, isv);
+  const EntropySolve r = solve_log_sum_exp(t.l1, t.k1, t.l2, t.k2, std::log(2.0 * T),
+                                           options.tolerance, options.max_iterations);
+  out = evaluate(k, rho, r.S, isv);
+  out.iterations = r.iterations;
+  if (!r.converged) out.status = EosStatus::kNoConvergence;
+  return out;
+}
+
+}  // namespace ver::eos

@@ -1,0 +1,62 @@
+// The two-phase mixture EOS (report eq. 6-8) and its energy and temperature forms.
+#pragma once
+
+#include "eos_module/constants.hpp"
+#include "eos_module/deviator.hpp"
+#include "eos_module/potential.hpp"
+#include "eos_module/status.hpp"
+
+namespace ver::eos {
+
+/// The 13 thermodynamic extra variables of the EOS group, in ISV order:
+/// ER(5) = e_ij, CRMS = c, RTET = theta, XIR = chi, LMR(5) = lambda_ij.
+struct MixtureIsv {
+  Deviator5 e{};
+  double c = 0.0;
+  double theta = 0.0;
+  double chi = 0.0;
+  Deviator5 lambda{};
+};
+
+/// Phase variables of eq. 6 at mixture density rho and entropy S.
+struct PhaseSplit {
+  double rho1 = 0.0, rho2 = 0.0;  // phase densities
+  double S1 = 0.0, S2 = 0.0;      // phase specific entropies
+  Deviator5 e2{};                 // specific strain deviator of the solid
+  double q2 = 0.0;                // e2_ij e2_ij
+};
+
+PhaseSplit split(double rho, double S, const MixtureIsv& isv);
+
+/// A fully evaluated mixture state.
+struct MixturePoint {
+  EosStatus status = EosStatus::kOk;
+  int iterations = 0;  // Newton iterations of the entropy solve (0 for a direct evaluation)
+  double rho = 0.0;
+  double e = 0.0;
+  double S = 0.0;
+  Thermo mix;          // p, T, (frozen) cs2 and the four host derivatives
+  double cs = 0.0;     // sqrt(cs2), 0 when cs2 <= 0
+  PhaseSplit phases;
+  Thermo gas, solid;   // phase states: p1, T1, p2 (shear energy included), T2, ...
+  double G2 = 0.0;     // shear modulus of the solid at rho2
+  Deviator5 s2{};      // solid stress deviator 2 G2 rho2 e2_ij (eq. 13)
+  double Pi0 = 0.0;    // (p2 - p1 - s2_ij rho2 e2_ij) / rho (eq. 8), drives compaction
+  double Psi = 0.0;    // (T1 - T2) / 2 (eq. 8), drives heat exchange
+};
+
+/// e(rho, S) of the mixture with its derivatives at fixed extra variables (eq. 7).
+Potential mixture_potential(const MixtureConstants& k, double rho, double S, const MixtureIsv& isv);
+
+/// Direct evaluation at (rho, S).
+MixturePoint evaluate(const MixtureConstants& k, double rho, double S, const MixtureIsv& isv);
+
+/// Energy form: (rho, e, ISVs) -> S by safeguarded Newton, then everything else.
+MixturePoint energy_form(const MixtureConstants& k, double rho, double e, const MixtureIsv& isv,
+                         const SolverOptions& options = {});
+
+/// Temperature form: (rho, T, ISVs) -> S by safeguarded Newton, then everything else.
+MixturePoint temperature_form(const MixtureConstants& k, double rho, double T,
+                              const MixtureIsv& isv, const SolverOptions& options = {});
+
+}  // namespace ver::eos

@@ -1,0 +1,25 @@
+#include "eos_module/status.hpp"
+
+namespace ver::eos {
+
+const char* describe(EosStatus status) {
+  switch (status) {
+    case EosStatus::kOk:
+      return "ok";
+    case EosStatus::kBadInput:
+      return "non-finite argument or non-positive density or temperature";
+    case EosStatus::kFractionOutOfRange:
+      return "mass or volume concentration outside (0, 1)";
+    case EosStatus::kBelowColdCurve:
+      return "energy below the zero-temperature limit of the EOS";
+    case EosStatus::kNoConvergence:
+      return "iteration cap reached without convergence";
+    case EosStatus::kImaginarySoundSpeed:
+      return "mechanically unstable state: (dp/drho)_S <= 0";
+    case EosStatus::kNoEquilibrium:
+      return "no equilibrium state for the given density and energy";
+  }
+  return "unknown status";
+}
+
+}  // namespace ver::eos
