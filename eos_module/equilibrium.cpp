@@ -1,0 +1,232 @@
+#include "eos_module/equilibrium.hpp"
+
+#include <cmath>
+
+#include "common/roots.hpp"
+#include "eos_module/phases.hpp"
+
+namespace ver::eos {
+namespace {
+
+// Both equilibria are solved in x = ln(rho2 / rho0s), theta = 1 - rho (1-c) / rho2. The cold
+// energy of the solid confines the states with T > 0 (or, at given chi, with e above the cold
+// limit) to a window of x around x_c, where the solid's zero-temperature pressure vanishes
+// (there (de2/drho2)_T = p2(T = 0) / rho2^2 = 0, so the available thermal energy peaks). At the
+// window's edges the phases are at T = 0 and the pressure gap is -p2(T = 0): positive on the
+// expanded side, negative on the compressed side, a bracket for the balance p1 = p2.
+
+constexpr double kXTolerance = 1e-15;
+constexpr double kStep = 0.01;  // first bracket-expansion step in x
+constexpr int kExpansions = 80;
+
+/// Zero-temperature pressure of the solid (p is linear in T for eq. 11).
+double solid_cold_pressure(const SolidConstants& s, double rho2, double q) {
+  const Thermo t = thermo_from(solid_potential(s, rho2, solid_entropy(s, rho2, s.T0), q), rho2);
+  return t.p - s.T0 * t.dp_dT_rho;
+}
+
+/// Root of f found by expanding from x0 (where f(x0) has sign `from_positive`) in direction dir.
+template <class F>
+bool expand_to_sign_change(F&& f, double x0, double f0, double dir, double x_limit, double& a,
+                           double& fa, double& b, double& fb) {
+  a = x0;
+  fa = f0;
+  double step = kStep;
+  for (int i = 0; i < kExpansions; ++i) {
+    b = a + dir * step;
+    if ((dir > 0.0 && b >= x_limit) || (dir < 0.0 && b <= x_limit)) b = x_limit;
+    fb = f(b);
+    if (std::isfinite(fb) && (fb > 0.0) != (fa > 0.0)) return true;
+    if (b == x_limit) return false;
+    a = b;
+    fa = fb;
+    step *= 1.6;
+  }
+  return false;
+}
+
+struct Window {
+  EosStatus status = EosStatus::kOk;
+  double a = 0.0, b = 0.0;     // edges in x
+  bool a_is_theta_zero = false;
+  int evaluations = 0;
+};
+
+/// The interval of x where `margin(x) > 0`, around the peak x_c.
+template <class Margin>
+Window find_window(Margin&& margin, double x_c, double x_theta0, const SolverOptions& o) {
+  Window w;
+  const double eps_x = 1e-13;
+  const double x_min = x_theta0 + eps_x;
+  const double peak = std::max(x_c, x_min);
+  const double m_peak = margin(peak);
+  w.evaluations = 1;
+  if (!(m_peak > 0.0)) {
+    w.status = EosStatus::kBelowColdCurve;
+    return w;
+  }
+  double a, fa, b, fb;
+  if (expand_to_sign_change(margin, peak, m_peak, -1.0, x_min, a, fa, b, fb)) {
+    const RootResult r = brent(margin, b, a, fb, fa, kXTolerance, 0.0, o.max_iterations);
+    w.a = std::max(r.x, b) + 0.0;
+    // keep the edge on the admissible side
+    w.a = margin(r.x) > 0.0 ? r.x : a;
+    w.evaluations += r.iterations;
+  } else {
+    w.a = x_min;  // admissible down to theta -> 0, where the gas pressure diverges
+    w.a_is_theta_zero = true;
+  }
+  if (!expand_to_sign_change(margin, peak, m_peak, +1.0, std::log(1e3), a, fa, b, fb)) {
+    w.status = EosStatus::kNoEquilibrium;
+    return w;
+  }
+  const RootResult r = brent(margin, a, b, fa, fb, kXTolerance, 0.0, o.max_iterations);
+  w.b = margin(r.x) > 0.0 ? r.x : a;
+  w.evaluations += r.iterations + 2;
+  return w;
+}
+
+/// Balance root on the window; `gap` is the normalized pressure gap (NaN outside the window).
+template <class Gap>
+EquilibriumPoint balance(Gap&& gap, const Window& w, const SolverOptions& o) {
+  EquilibriumPoint out;
+  out.iterations = w.evaluations;
+  if (w.status != EosStatus::kOk) {
+    out.status = w.status;
+    return out;
+  }
+  const double fa = gap(w.a), fb = gap(w.b);
+  out.iterations += 2;
+  if (!(std::isfinite(fa) && std::isfinite(fb) && fa > 0.0 && fb < 0.0)) {
+    out.status = EosStatus::kNoEquilibrium;
+    return out;
+  }
+  const RootResult r = brent(gap, w.a, w.b, fa, fb, kXTolerance, 0.0, o.max_iterations);
+  out.iterations += r.iterations;
+  out.status = r.converged ? EosStatus::kOk : EosStatus::kNoConvergence;
+  out.isv.theta = r.x;  // x for now; the callers convert
+  return out;
+}
+
+}  // namespace
+
+EquilibriumPoint pte_state(const MixtureConstants& k, double rho, double e, double c,
+                           const SolverOptions& options) {
+  EquilibriumPoint out;
+  if (!(std::isfinite(rho) && rho > 0.0 && std::isfinite(e))) {
+    out.status = EosStatus::kBadInput;
+    return out;
+  }
+  if (!(c > 0.0 && c < 1.0)) {
+    out.status = EosStatus::kFractionOutOfRange;
+    return out;
+  }
+  const SolidConstants& s = k.solid;
+  const double cv_mix = c * k.gas.cv + (1.0 - c) * s.cv;
+  auto rho2_of = [&](double x) { return s.rho0 * std::exp(x); };
+  auto theta_of = [&](double x) { return 1.0 - rho * (1.0 - c) / rho2_of(x); };
+  // At fixed theta both phase energies are linear in T (constant cv), so T is explicit; the gas
+  // energy cv (T - T0) does not depend on its density.
+  auto temperature = [&](double x) {
+    const double rho2 = rho2_of(x);
+    const double e2_T0 = solid_potential(s, rho2, solid_entropy(s, rho2, s.T0), 0.0).e;
+    return s.T0 + (e - (1.0 - c) * e2_T0) / cv_mix;
+  };
+  auto gap = [&](double x) {
+    const double T = temperature(x), theta = theta_of(x);
+    if (!(T > 0.0 && theta > 0.0)) return std::nan("");
+    const double rho1 = rho * c / theta, rho2 = rho2_of(x);
+    const double p1 = (k.gas.gamma - 1.0) * k.gas.cv * rho1 * T;  // ideal gas, eq. 14
+    const double p2 = thermo_from(solid_potential(s, rho2, solid_entropy(s, rho2, T), 0.0), rho2).p;
+    return (p1 - p2) / (std::abs(p1) + std::abs(p2));
+  };
+  double x_c = 0.0;
+  {
+    auto cold = [&](double x) { return solid_cold_pressure(s, rho2_of(x), 0.0); };
+    double a, fa, b, fb;
+    if (expand_to_sign_change(cold, 0.0, cold(0.0), cold(0.0) < 0.0 ? 1.0 : -1.0,
+                              cold(0.0) < 0.0 ? std::log(1e3) : -20.0, a, fa, b, fb))
+      x_c = brent(cold, a, b, fa, fb, kXTolerance, 0.0, options.max_iterations).x;
+  }
+  const double x_theta0 = std::log(rho * (1.0 - c) / s.rho0);
+  const Window w = find_window(temperature, x_c, x_theta0, options);
+  out = balance(gap, w, options);
+  if (out.status == EosStatus::kBelowColdCurve) out.status = EosStatus::kNoEquilibrium;
+  if (out.status != EosStatus::kOk) return out;
+  const double x = out.isv.theta;
+  const double theta = theta_of(x), T = temperature(x);
+  const double rho1 = rho * c / theta, rho2 = rho2_of(x);
+  const double S1 = gas_entropy(k.gas, rho1, T), S2 = solid_entropy(s, rho2, T);
+  out.isv = MixtureIsv{};
+  out.isv.c = c;
+  out.isv.theta = theta;
+  out.isv.chi = c * S1 - (1.0 - c) * S2;  // eq. 6: S1 = (S + chi)/2c, S2 = (S - chi)/2(1-c)
+  out.state = evaluate(k, rho, c * S1 + (1.0 - c) * S2, out.isv);
+  if (out.state.status != EosStatus::kOk) out.status = out.state.status;
+  return out;
+}
+
+EquilibriumPoint pe_state(const MixtureConstants& k, double rho, double e, const MixtureIsv& isv,
+                          const SolverOptions& options) {
+  EquilibriumPoint out;
+  out.isv = isv;
+  if (!(std::isfinite(rho) && rho > 0.0 && std::isfinite(e) && std::isfinite(isv.chi))) {
+    out.status = EosStatus::kBadInput;
+    return out;
+  }
+  if (!(isv.c > 0.0 && isv.c < 1.0)) {
+    out.status = EosStatus::kFractionOutOfRange;
+    return out;
+  }
+  const double c = isv.c;
+  const SolidConstants& s = k.solid;
+  auto rho2_of = [&](double x) { return s.rho0 * std::exp(x); };
+  auto with_theta = [&](double x) {
+    MixtureIsv t = isv;
+    t.theta = 1.0 - rho * (1.0 - c) / rho2_of(x);
+    return t;
+  };
+  // Energy above the cold limit at this theta (the B of mixture.cpp's energy form).
+  auto margin = [&](double x) {
+    const MixtureIsv t = with_theta(x);
+    if (!(t.theta > 0.0)) return std::nan("");
+    const PhaseSplit ph = split(rho, 0.0, t);
+    const double cold_solid =
+        solid_potential(s, ph.rho2, 0.0, ph.q2).e -
+        s.cv * s.T0 * std::exp(s.gamma * std::log(ph.rho2 / s.rho0));
+    return e - (c * -k.gas.cv * k.gas.T0 + (1.0 - c) * cold_solid);
+  };
+  auto gap = [&](double x) {
+    const MixtureIsv t = with_theta(x);
+    const MixturePoint m = energy_form(k, rho, e, t, options);
+    if (m.status != EosStatus::kOk && m.status != EosStatus::kImaginarySoundSpeed)
+      return std::nan("");
+    return -m.Pi0 * rho / (std::abs(m.gas.p) + std::abs(m.solid.p));  // p1 - p2 + s2:rho2 e2
+  };
+  double x_c = 0.0;
+  {
+    auto cold = [&](double x) {
+      const PhaseSplit ph = split(rho, 0.0, with_theta(x));
+      return solid_cold_pressure(s, ph.rho2, ph.q2);
+    };
+    double a, fa, b, fb;
+    const double c0 = cold(0.0);
+    if (std::isfinite(c0) &&
+        expand_to_sign_change(cold, 0.0, c0, c0 < 0.0 ? 1.0 : -1.0,
+                              c0 < 0.0 ? std::log(1e3) : -20.0, a, fa, b, fb))
+      x_c = brent(cold, a, b, fa, fb, kXTolerance, 0.0, options.max_iterations).x;
+  }
+  const double x_theta0 = std::log(rho * (1.0 - c) / s.rho0);
+  // Near the window edges the entropy solve sees S -> -inf; stay a hair inside.
+  Window w = find_window(margin, x_c, x_theta0, options);
+  const EquilibriumPoint found = balance(gap, w, options);
+  out.status = found.status == EosStatus::kBelowColdCurve ? EosStatus::kNoEquilibrium : found.status;
+  out.iterations = found.iterations;
+  if (out.status != EosStatus::kOk) return out;
+  out.isv = with_theta(found.isv.theta);
+  out.state = energy_form(k, rho, e, out.isv, options);
+  if (out.state.status != EosStatus::kOk) out.status = out.state.status;
+  return out;
+}
+
+}  // namespace ver::eos

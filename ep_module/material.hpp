@@ -1,0 +1,46 @@
+// A VER material ready for use: the VP_data row, its global and derived constants, and the
+// EOS constants in model units.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "eos_module/constants.hpp"
+#include "eos_module/mixture.hpp"
+#include "ep_module/derived.hpp"
+#include "ep_module/diagnostic.hpp"
+#include "ep_module/vp_data.hpp"
+
+namespace ver {
+
+struct Material {
+  std::string name;
+  VerInput input;
+  GlobalConstants gc;
+  DerivedConstants dc;
+  eos::MixtureConstants eos;
+
+  /// Reference state of SPEC section 2: both phases at their reference densities, S = chi = 0.
+  eos::MixtureIsv initial_isv() const;
+};
+
+eos::MixtureConstants eos_constants(const VerInput& in, const GlobalConstants& gc,
+                                    const DerivedConstants& dc);
+
+struct MaterialResult {
+  std::optional<Material> material;
+  std::vector<Diagnostic> errors;
+};
+
+/// From a validated VP_data record; diagnostics carry the record's file and line.
+MaterialResult make_material(const MaterialRecord& record,
+                             YieldFitForm form = YieldFitForm::kAsPrinted);
+
+/// Reads `vp_data` and builds the material `name` (case-insensitive).
+MaterialResult load_material(const std::filesystem::path& vp_data, std::string_view name,
+                             YieldFitForm form = YieldFitForm::kAsPrinted);
+
+}  // namespace ver
