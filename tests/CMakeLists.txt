@@ -11,3 +11,18 @@ foreach(source IN LISTS test_sources)
   ver_set_sanitizers(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# The installed package, consumed by a separate project (not under sanitizers: the consumer is
+# built with plain flags).
+if(NOT VER_SANITIZE)
+  add_test(NAME package_consumer
+    COMMAND ${CMAKE_COMMAND} -DVER_BUILD_DIR=${PROJECT_BINARY_DIR}
+      -DVER_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run.cmake)
+  set_tests_properties(package_consumer PROPERTIES TIMEOUT 300)
+endif()
+# test_cli runs the ver executable
+if(TARGET test_cli AND TARGET ver_cli)
+  target_compile_definitions(test_cli PRIVATE VER_CLI_PATH="$<TARGET_FILE:ver_cli>")
+  add_dependencies(test_cli ver_cli)
+endif()

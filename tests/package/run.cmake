@@ -1,0 +1,16 @@
+# Installs the build tree into a scratch prefix, configures and builds tests/package against it,
+# and runs both consumers. Arguments: VER_BUILD_DIR, VER_SOURCE_DIR, WORK_DIR.
+file(REMOVE_RECURSE "${WORK_DIR}")
+function(run)
+  execute_process(COMMAND ${ARGV} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGV}")
+  endif()
+endfunction()
+run(${CMAKE_COMMAND} --install "${VER_BUILD_DIR}" --prefix "${WORK_DIR}/prefix")
+run(${CMAKE_COMMAND} -S "${VER_SOURCE_DIR}/tests/package" -B "${WORK_DIR}/build" -G Ninja
+    -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix")
+run(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
+foreach(exe consumer_shared consumer_static)
+  run("${WORK_DIR}/build/${exe}" "${WORK_DIR}/prefix/share/ver/VP_data")
+endforeach()

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Builds and runs every test: the release build (with the installed-package consumer test)
+# and the AddressSanitizer + UndefinedBehaviorSanitizer build. Installs missing Debian packages.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tools/install-deps.sh
+jobs=$(nproc 2>/dev/null || echo 2)
+for preset in release asan; do
+  echo "=== ${preset}: configure, build, test"
+  cmake --preset "${preset}"
+  cmake --build --preset "${preset}" -j "${jobs}"
+  ctest --preset "${preset}" -j "${jobs}"
+done
+echo "=== all tests passed"
