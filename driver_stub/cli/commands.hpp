@@ -1,0 +1,17 @@
+// The subcommands of the ver tool; each adds itself to the application and returns its action.
+#pragma once
+
+#include "driver_stub/cli/common.hpp"
+
+namespace ver::cli {
+
+/// ver params MATERIAL [--fit printed|consistent]: constants of a material as JSON.
+Command add_params_command(CLI::App& app, const GlobalOptions& global);
+
+/// ver eos MATERIAL (--energy E | --temperature T) --rho RHO ...: one EOS evaluation.
+Command add_eos_command(CLI::App& app, const GlobalOptions& global);
+
+/// ver hugoniot MATERIAL --kind pte|solid ...: a shock Hugoniot as CSV.
+Command add_hugoniot_command(CLI::App& app, const GlobalOptions& global);
+
+}  // namespace ver::cli

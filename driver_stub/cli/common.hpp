@@ -1,0 +1,68 @@
+// Shared pieces of the ver command-line tool: exit codes, error kinds, the global options and
+// loading a material from VP_data.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "eos_module/status.hpp"
+#include "ep_module/derived.hpp"
+#include "ep_module/material.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace ver::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitInput = 1;   // VP_data errors, unexpected exceptions
+inline constexpr int kExitUsage = 2;   // bad command-line options
+inline constexpr int kExitFailed = 3;  // an EOS evaluation or Hugoniot point did not succeed
+
+/// A bad command-line value; the message names the option and the allowed range.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// An input-file error; the message holds every diagnostic, one per line.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct GlobalOptions {
+  std::string vp_data;  // --vp-data; empty: use the default search
+};
+
+/// A registered subcommand and the action to run when it was selected.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+/// --vp-data, else $VER_VP_DATA, else ./data/VP_data, else <prefix>/share/ver/VP_data.
+std::filesystem::path resolve_vp_data(const GlobalOptions& global);
+
+/// The material `name` (case-insensitive) from the resolved VP_data file; throws InputError.
+struct LoadedMaterial {
+  std::filesystem::path file;
+  Material material;
+};
+LoadedMaterial load(const GlobalOptions& global, std::string_view name,
+                    YieldFitForm form = YieldFitForm::kAsPrinted);
+
+/// Short machine-readable name of a status ("ok", "no_convergence", ...).
+std::string_view status_name(eos::EosStatus status);
+
+/// A number with 17 significant digits (round-trips a double).
+std::string number(double value);
+
+/// A value the user gave, echoed in its shortest round-trip form (0.4, not 0.40000000000000002).
+std::string echo(double value);
+
+}  // namespace ver::cli

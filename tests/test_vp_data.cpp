@@ -1,0 +1,739 @@
+// Tests of the VP_data reader (ep_module/vp_data.hpp, format in docs/vp_data.md).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/units.hpp"
+#include "ep_module/vp_data.hpp"
+
+namespace {
+
+using ver::Key;
+using ver::VpData;
+
+const std::string kShipped = std::string(VER_DATA_DIR) + "/VP_data";
+constexpr const char* kFile = "test.vp";
+
+VpData parse(std::string_view text) {
+  return ver::parse_vp_data(text, kFile);
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool contains(std::string_view text, std::string_view part) {
+  return text.find(part) != std::string_view::npos;
+}
+
+// ---- a valid row written one key per line: the name on line `first`, key i on first + 1 + i
+
+struct KV {
+  std::string key;
+  std::string value;
+};
+
+std::vector<KV> sand_pairs() {
+  return {{"RHO", "0.4"},   {"C0G", "0.34"}, {"GAMG", "1.4"},  {"RHOS", "2.65"}, {"C0S", "4.057"},
+          {"B0S", "3.43"},  {"ALF", "0.1"},  {"BET", "1"},     {"GAMS", "0.55"}, {"CVS", "7.5e-4"},
+          {"PRS0", "1e-4"}, {"LGEP1", "-2"}, {"LGEP2", "3"},   {"Y1C", "0.2"},   {"Y2C", "0.4"},
+          {"Y1T", "0.2"},   {"Y2T", "0.4"},  {"AN2", "1e4"},   {"AM2", "1e6"},   {"TET00", "0.25"},
+          {"PCR", "1.25"},  {"ANCR", "4"},   {"PSI00", "150"}, {"D0", "0.01"},   {"AKG", "2.5e-12"},
+          {"AKS", "2e-10"}, {"AHTS", "400"}};
+}
+
+std::vector<KV> with(std::vector<KV> kv, const std::string& key, const std::string& value) {
+  for (KV& p : kv) {
+    if (p.key == key) p.value = value;
+  }
+  return kv;
+}
+
+std::vector<KV> without(std::vector<KV> kv, const std::string& key) {
+  std::erase_if(kv, [&](const KV& p) { return p.key == key; });
+  return kv;
+}
+
+std::string row(const std::string& name, const std::vector<KV>& kv) {
+  std::string out = name + "\n";
+  for (const KV& p : kv) out += "  " + p.key + " = " + p.value + "\n";
+  return out;
+}
+
+std::string sand_row(const std::string& name = "SAND") {
+  return row(name, sand_pairs());
+}
+
+int line_of(Key k, int first = 1) {
+  return first + 1 + static_cast<int>(ver::index(k));
+}
+constexpr int kRowLines = 28;  // name + 27 keys
+
+void expect_one_error(const VpData& d, int line, const std::string& key,
+                      const std::vector<std::string>& parts) {
+  ASSERT_EQ(d.errors.size(), 1u) << ver::format_all(d.errors);
+  EXPECT_TRUE(d.materials.empty());
+  const ver::Diagnostic& e = d.errors.front();
+  EXPECT_EQ(e.file, kFile);
+  EXPECT_EQ(e.line, line) << e.format();
+  EXPECT_EQ(e.key, key) << e.format();
+  for (const std::string& part : parts) EXPECT_TRUE(contains(e.message, part)) << e.format();
+}
+
+// ---- the shipped file --------------------------------------------------------------------
+
+TEST(ShippedVpData, ParsesWithoutErrors) {
+  const VpData d = ver::read_vp_data(kShipped);
+  ASSERT_TRUE(d.ok()) << ver::format_all(d.errors);
+  ASSERT_EQ(d.materials.size(), 4u);
+  EXPECT_EQ(d.materials[0].name, "SAND");
+  EXPECT_EQ(d.materials[1].name, "SAND157_RUN1");
+  EXPECT_EQ(d.materials[2].name, "SAND157_RUN2");
+  EXPECT_EQ(d.materials[3].name, "SAND157_RUN3");
+  for (const ver::MaterialRecord& m : d.materials) {
+    EXPECT_EQ(m.file, kShipped);
+    EXPECT_GT(m.first_line, 0);
+    for (int line : m.key_line) EXPECT_GE(line, m.first_line);
+    EXPECT_TRUE(ver::validate(m).empty());
+  }
+}
+
+const std::vector<std::pair<Key, double>>& sand_values() {
+  static const std::vector<std::pair<Key, double>> v = {
+      {Key::RHO, 0.4},     {Key::C0G, 0.34},   {Key::GAMG, 1.4},    {Key::RHOS, 2.65},
+      {Key::C0S, 4.057},   {Key::B0S, 3.43},   {Key::ALF, 0.1},     {Key::BET, 1.0},
+      {Key::GAMS, 0.55},   {Key::CVS, 7.5e-4}, {Key::PRS0, 1e-4},   {Key::LGEP1, -2.0},
+      {Key::LGEP2, 3.0},   {Key::Y1C, 0.2},    {Key::Y2C, 0.4},     {Key::Y1T, 0.2},
+      {Key::Y2T, 0.4},     {Key::AN2, 1e4},    {Key::AM2, 1e6},     {Key::TET00, 0.25},
+      {Key::PCR, 1.25},    {Key::ANCR, 4.0},   {Key::PSI00, 150.0}, {Key::D0, 0.01},
+      {Key::AKG, 2.5e-12}, {Key::AKS, 2e-10},  {Key::AHTS, 400.0}};
+  return v;
+}
+
+TEST(ShippedVpData, SandHasTheReportValues) {
+  const VpData d = ver::read_vp_data(kShipped);
+  const ver::MaterialRecord* sand = d.find("SAND");
+  ASSERT_NE(sand, nullptr) << ver::format_all(d.errors);
+  ASSERT_EQ(sand_values().size(), ver::kKeyCount);
+  for (const auto& [key, value] : sand_values()) {
+    EXPECT_EQ(sand->input[key], value) << ver::info(key).name;
+  }
+}
+
+TEST(ShippedVpData, FusedQuartzRowsFollowTable1) {
+  const VpData d = ver::read_vp_data(kShipped);
+  const ver::MaterialRecord* sand = d.find("SAND");
+  ASSERT_NE(sand, nullptr);
+  struct Run {
+    const char* name;
+    double y1c, y2c, y1t, y2t;
+  };
+  for (const Run& r : {Run{"SAND157_RUN1", 0.0375, 0.150, 0.0375, 0.150},
+                       Run{"SAND157_RUN2", 0.010, 0.040, 0.010, 0.040},
+                       Run{"SAND157_RUN3", 0.0375, 0.150, 0.010, 0.040}}) {
+    const ver::MaterialRecord* m = d.find(r.name);
+    ASSERT_NE(m, nullptr) << r.name;
+    ver::VerInput expected = sand->input;
+    expected[Key::RHO] = 1.57;
+    expected[Key::RHOS] = 2.2;
+    expected[Key::Y1C] = r.y1c;
+    expected[Key::Y2C] = r.y2c;
+    expected[Key::Y1T] = r.y1t;
+    expected[Key::Y2T] = r.y2t;
+    for (const ver::KeyInfo& k : ver::kKeys) {
+      EXPECT_EQ(m->input[k.key], expected[k.key]) << r.name << " " << k.name;
+    }
+  }
+}
+
+TEST(ShippedVpData, LookupIsCaseInsensitive) {
+  const VpData d = ver::read_vp_data(kShipped);
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d.find("sand"), &d.materials[0]);
+  EXPECT_EQ(d.find("Sand157_Run2"), &d.materials[2]);
+  EXPECT_EQ(d.find("sand157_run3"), &d.materials[3]);
+  EXPECT_EQ(d.find("SAND157"), nullptr);
+  EXPECT_EQ(d.find(""), nullptr);
+}
+
+// The file's model-unit values are the report's SI values converted by the units module.
+TEST(ShippedVpData, ValuesAgreeWithTheUnitsModule) {
+  const VpData d = ver::read_vp_data(kShipped);
+  const ver::MaterialRecord* sand = d.find("SAND");
+  ASSERT_NE(sand, nullptr);
+  const std::vector<std::pair<Key, double>> si = {
+      {Key::RHO, 400.0},  {Key::RHOS, 2650.0}, {Key::C0G, 340.0},  {Key::C0S, 4057.0},
+      {Key::B0S, 3430.0}, {Key::CVS, 750.0},   {Key::PRS0, 1.0e5}, {Key::Y1C, 200e6},
+      {Key::Y2C, 400e6},  {Key::Y1T, 200e6},   {Key::Y2T, 400e6},  {Key::PCR, 1.25e9},
+      {Key::PSI00, 15.0}, {Key::D0, 1.0e-4},   {Key::AKG, 0.025},  {Key::AKS, 2.0},
+      {Key::GAMG, 1.4},   {Key::AHTS, 400.0},  {Key::TET00, 0.25}};
+  for (const auto& [key, value] : si) {
+    const double model =
+        ver::units::convert(value, ver::info(key).dimension, ver::units::kSI, ver::units::kModel);
+    EXPECT_NEAR(sand->input[key], model, 1e-12 * std::abs(model)) << ver::info(key).name;
+  }
+  // 10^LGEP1 = 1e-2 1/s = 1e-7 per 10 us
+  EXPECT_NEAR(ver::units::strain_rate_from_log10_per_second(sand->input[Key::LGEP1]), 1e-7, 1e-19);
+}
+
+// ---- format features ---------------------------------------------------------------------
+
+TEST(VpDataFormat, CommentsBlankLinesAndCrLf) {
+  const std::string text =
+      "\xEF\xBB\xBF* star comment\r\n"
+      "# hash comment\n"
+      "! bang comment\n"
+      "$ dollar comment\n"
+      "   * indented comment, UTF-8 is fine here: 0.1 \xC2\xB5m, 20 \xC2\xB0\x43\n"
+      "\n"
+      " \t \n"
+      "SAND   # the name, then pairs\r\n"
+      "  RHO = 0.4 ! inline bang comment\n"
+      "* a comment inside a row does not end it\n"
+      "\n"
+      "  C0G = 0.34 # inline hash comment\n" +
+      row("", without(without(sand_pairs(), "RHO"), "C0G")).substr(1);
+  const VpData d = parse(text);
+  ASSERT_TRUE(d.ok()) << ver::format_all(d.errors);
+  ASSERT_EQ(d.materials.size(), 1u);
+  const ver::MaterialRecord& m = d.materials[0];
+  EXPECT_EQ(m.name, "SAND");
+  EXPECT_EQ(m.first_line, 8);
+  EXPECT_EQ(m.key_line[ver::index(Key::RHO)], 9);
+  EXPECT_EQ(m.key_line[ver::index(Key::C0G)], 12);
+  EXPECT_EQ(m.key_line[ver::index(Key::GAMG)], 13);
+  EXPECT_EQ(m.input[Key::RHO], 0.4);
+  EXPECT_EQ(m.input[Key::C0G], 0.34);
+}
+
+TEST(VpDataFormat, CommasOptionalSpacesAndOneLineRows) {
+  std::string line = "SAND,";
+  for (const KV& p : sand_pairs()) line += p.key + "=" + p.value + " , ";
+  const std::string text = line + "\nOTHER\t\tRHO =0.5,,RHOS= 2.65\n" +
+                           row("", without(without(sand_pairs(), "RHO"), "RHOS")).substr(1);
+  const VpData d = parse(text);
+  ASSERT_TRUE(d.ok()) << ver::format_all(d.errors);
+  ASSERT_EQ(d.materials.size(), 2u);
+  EXPECT_EQ(d.materials[0].input[Key::AHTS], 400.0);
+  EXPECT_EQ(d.materials[0].key_line[ver::index(Key::AHTS)], 1);
+  EXPECT_EQ(d.materials[1].name, "OTHER");
+  EXPECT_EQ(d.materials[1].input[Key::RHO], 0.5);
+  EXPECT_EQ(d.materials[1].input[Key::RHOS], 2.65);
+  EXPECT_EQ(d.materials[1].first_line, 2);
+  EXPECT_EQ(d.materials[1].key_line[ver::index(Key::C0G)], 3);
+}
+
+TEST(VpDataFormat, QuotedAndCaseInsensitiveNamesAndKeys) {
+  std::string text = "\"Sand-1.a\"\n";
+  for (const KV& p : sand_pairs()) {
+    std::string key = p.key;
+    std::transform(key.begin(), key.end(), key.begin(), [](char c) {
+      return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    });
+    text += "  " + key + " = " + p.value + "\n";
+  }
+  const VpData d = parse(text);
+  ASSERT_TRUE(d.ok()) << ver::format_all(d.errors);
+  ASSERT_EQ(d.materials.size(), 1u);
+  EXPECT_EQ(d.materials[0].name, "SAND-1.A");
+  EXPECT_NE(d.find("sand-1.a"), nullptr);
+  EXPECT_EQ(d.materials[0].input[Key::Y1C], 0.2);
+}
+
+TEST(VpDataFormat, FortranAndOtherNumberForms) {
+  auto kv = sand_pairs();
+  kv = with(kv, "RHO", "4.0d-1");
+  kv = with(kv, "AHTS", "1.0D+3");
+  kv = with(kv, "AN2", "1E4");
+  kv = with(kv, "ANCR", "2.");
+  kv = with(kv, "TET00", ".5");
+  kv = with(kv, "BET", "+1");
+  kv = with(kv, "GAMS", "-0.0d0");  // -0 is >= 0
+  kv = with(kv, "AM2", "1d6");
+  const VpData d = parse(row("SAND", kv));
+  ASSERT_TRUE(d.ok()) << ver::format_all(d.errors);
+  const ver::MaterialRecord& m = d.materials.at(0);
+  EXPECT_EQ(m.input[Key::RHO], 0.4);
+  EXPECT_EQ(m.input[Key::AHTS], 1000.0);
+  EXPECT_EQ(m.input[Key::AN2], 1e4);
+  EXPECT_EQ(m.input[Key::ANCR], 2.0);
+  EXPECT_EQ(m.input[Key::TET00], 0.5);
+  EXPECT_EQ(m.input[Key::BET], 1.0);
+  EXPECT_EQ(m.input[Key::GAMS], 0.0);
+  EXPECT_EQ(m.input[Key::AM2], 1e6);
+}
+
+TEST(VpDataFormat, ReportSpellingsAreAliases) {
+  auto kv = sand_pairs();
+  for (KV& p : kv) {
+    if (p.key == "C0G") p.key = "COG";
+    if (p.key == "C0S") p.key = "cos";
+    if (p.key == "B0S") p.key = "Bos";
+  }
+  const VpData d = parse(row("SAND", kv));
+  ASSERT_TRUE(d.ok()) << ver::format_all(d.errors);
+  const ver::MaterialRecord& m = d.materials.at(0);
+  EXPECT_EQ(m.input[Key::C0G], 0.34);
+  EXPECT_EQ(m.input[Key::C0S], 4.057);
+  EXPECT_EQ(m.input[Key::B0S], 3.43);
+  EXPECT_EQ(m.key_line[ver::index(Key::B0S)], line_of(Key::B0S));
+}
+
+// The example of docs/vp_data.md (section 6) parses as documented.
+TEST(VpDataFormat, DocumentedExampleParses) {
+  const std::string doc = read_all(std::string(VER_SOURCE_DIR) + "/docs/vp_data.md");
+  const std::size_t section = doc.find("## 6. Example");
+  ASSERT_NE(section, std::string::npos);
+  const std::size_t begin = doc.find("```\n", section) + 4;
+  const std::size_t end = doc.find("```", begin);
+  ASSERT_NE(end, std::string::npos);
+  const VpData d = parse(doc.substr(begin, end - begin));
+  ASSERT_TRUE(d.ok()) << ver::format_all(d.errors);
+  ASSERT_EQ(d.materials.size(), 2u);
+  EXPECT_EQ(d.materials[1].name, "DENSE-SAND");
+  EXPECT_EQ(d.materials[1].input[Key::Y1T], -1.0);
+  EXPECT_EQ(d.materials[1].input[Key::C0S], 4.057);
+}
+
+// ---- errors ------------------------------------------------------------------------------
+
+TEST(VpDataErrors, MissingKey) {
+  expect_one_error(parse(row("SAND", without(sand_pairs(), "PSI00"))), 1, "PSI00",
+                   {"SAND", "PSI00", "[0, inf) (10 us)/cm^2"});
+  const VpData two = parse(sand_row("A") + row("B", without(without(sand_pairs(), "RHO"), "Y2T")));
+  ASSERT_EQ(two.errors.size(), 2u) << ver::format_all(two.errors);
+  EXPECT_TRUE(two.materials.empty());
+  EXPECT_EQ(two.errors[0].key, "RHO");
+  EXPECT_EQ(two.errors[1].key, "Y2T");
+  for (const auto& e : two.errors) EXPECT_EQ(e.line, kRowLines + 1);
+  EXPECT_TRUE(contains(two.errors[0].message, "(0, inf) g/cm3"));
+}
+
+TEST(VpDataErrors, UnknownKey) {
+  expect_one_error(parse(sand_row() + "  RH0 = 0.4\n"), kRowLines + 1, "RH0",
+                   {"unknown key RH0", "RHO, C0G", "AHTS"});
+}
+
+TEST(VpDataErrors, MisspelledKeyIsUnknownAndMissing) {
+  auto kv = sand_pairs();
+  kv[0].key = "RH0";
+  const VpData d = parse(row("SAND", kv));
+  ASSERT_EQ(d.errors.size(), 2u) << ver::format_all(d.errors);
+  EXPECT_EQ(d.errors[0].key, "RH0");
+  EXPECT_EQ(d.errors[0].line, 2);
+  EXPECT_EQ(d.errors[1].key, "RHO");
+  EXPECT_EQ(d.errors[1].line, 1);
+  EXPECT_TRUE(d.materials.empty());
+}
+
+TEST(VpDataErrors, DuplicatedKey) {
+  expect_one_error(parse(sand_row() + "  C0G = 0.3\n"), kRowLines + 1, "C0G",
+                   {"twice", "line 3", "line 29"});
+  expect_one_error(parse(sand_row() + "  cog = 0.3\n"), kRowLines + 1, "C0G",
+                   {"line 3", "line 29 (as COG)"});
+}
+
+TEST(VpDataErrors, NonNumericValue) {
+  for (const char* bad : {"abc", "0.4x", "1.0d", "1e", "--1", "+-1", "0x10", "1.2.3", "e3", ".",
+                          "+", "-", "1.0d-3.5", "0.4=5", "1e+-3", "\xC2\xB5"}) {
+    SCOPED_TRACE(bad);
+    expect_one_error(parse(row("SAND", with(sand_pairs(), "RHO", bad))), line_of(Key::RHO), "RHO",
+                     {"\"" + std::string(bad) + "\"", "not a number", "(0, inf) g/cm3"});
+  }
+}
+
+TEST(VpDataErrors, NonFiniteAndOverflowingValues) {
+  for (const char* bad : {"nan", "NaN", "-nan", "inf", "-Inf", "+INFINITY", "nan(0x1)"}) {
+    SCOPED_TRACE(bad);
+    expect_one_error(parse(row("SAND", with(sand_pairs(), "BET", bad))), line_of(Key::BET), "BET",
+                     {"\"" + std::string(bad) + "\"", "not a finite number"});
+  }
+  for (const char* bad : {"1e999", "-1.0d400", "1e-400"}) {
+    SCOPED_TRACE(bad);
+    expect_one_error(parse(row("SAND", with(sand_pairs(), "BET", bad))), line_of(Key::BET), "BET",
+                     {"\"" + std::string(bad) + "\"", "out of the range of a double"});
+  }
+}
+
+TEST(VpDataErrors, DuplicatedMaterialName) {
+  expect_one_error(parse(sand_row("SAND") + sand_row("sand")), kRowLines + 1, "",
+                   {"SAND", "twice", "line 1", "line 29"});
+}
+
+TEST(VpDataErrors, RowWithoutPairs) {
+  expect_one_error(parse("EMPTY  # nothing here\n" + sand_row()), 1, "",
+                   {"EMPTY", "no KEY = value pairs", "27 keys"});
+}
+
+TEST(VpDataErrors, MalformedPairs) {
+  struct Case {
+    std::string line;
+    std::string key;
+    std::string expect;
+  };
+  for (const Case& c :
+       {Case{"  RHO 0.4", "RHO", "expected '=' after RHO"},
+        Case{"  = 3", "", "expected a key before '='"},
+        Case{"  RHO =", "RHO", "missing value after 'RHO ='"},
+        Case{"  RHO = , 0.4", "RHO", "missing value"},
+        Case{"  cog 0.34", "C0G", "expected '=' after COG"},
+        Case{"  RHO = 0.4 ; ", "", "found ';'"}, Case{"  RHO=0.4 \"x\"", "", "found '\"'"}}) {
+    SCOPED_TRACE(c.line);
+    auto kv = without(sand_pairs(), "RHO");
+    const std::string text = "SAND\n" + c.line + "\n" + row("", kv).substr(1);
+    expect_one_error(parse(text), 2, c.key, {"malformed pair", c.expect});
+  }
+}
+
+TEST(VpDataErrors, MalformedMaterialName) {
+  struct Case {
+    std::string first;
+    std::string expect;
+  };
+  for (const Case& c : {Case{"\"SAND", "unterminated double quote"},
+                        Case{"\"\"", "a row must start with a material name"},
+                        Case{"\"SA ND\"", "character ' ' in the material name"},
+                        Case{"SAND;", "unexpected ';' after the material name"},
+                        Case{"@SAND", "found '@'"}, Case{"RHO = 0.4", "column 1"}}) {
+    SCOPED_TRACE(c.first);
+    const std::string text = c.first + "\n" + row("", sand_pairs()).substr(1);
+    expect_one_error(parse(text), 1, "", {c.expect});
+  }
+}
+
+TEST(VpDataErrors, NonPrintableAndNonUtf8Bytes) {
+  struct Case {
+    std::string bytes;
+    std::string expect;
+  };
+  for (const Case& c :
+       {Case{"\x01", "0x01"}, Case{std::string(1, '\0'), "0x00"}, Case{"\x7F", "0x7F"},
+        Case{"\xFF", "0xFF"}, Case{"\xC0\xAF", "0xC0"}, Case{"\xED\xA0\x80", "0xED"},
+        Case{"\xE2\x82", "0xE2"}, Case{"\rx", "0x0D"}, Case{"\f", "0x0C"}}) {
+    SCOPED_TRACE(c.expect);
+    // in a comment line, on the name line and on a pair line
+    expect_one_error(parse("* comment " + c.bytes + "\n" + sand_row()), 1, "",
+                     {c.expect, "column 11", "non-printable or non-UTF-8"});
+    expect_one_error(parse("SAND" + c.bytes + "\n" + row("", sand_pairs()).substr(1)), 1, "",
+                     {c.expect, "column 5"});
+    auto kv = with(sand_pairs(), "RHO", "0.4" + c.bytes);
+    expect_one_error(parse(row("SAND", kv)), 2, "", {c.expect, "column 12"});
+  }
+}
+
+TEST(VpDataErrors, LineTooLong) {
+  const std::string ok_comment = "*" + std::string(4095, '-') + "\n";
+  EXPECT_TRUE(parse(ok_comment + sand_row()).ok());
+  const std::string long_comment = "*" + std::string(4096, '-') + "\n";
+  expect_one_error(parse(long_comment + sand_row()), 1, "", {"4097", "at most 4096"});
+  const std::string long_pair = "  RHO = 0.4" + std::string(4090, ' ') + "\n";
+  expect_one_error(parse("SAND\n" + long_pair + row("", without(sand_pairs(), "RHO")).substr(1)), 2,
+                   "", {"4101 bytes", "at most 4096"});
+}
+
+TEST(VpDataErrors, ContinuationBeforeAnyRow) {
+  expect_one_error(parse("* header\n  RHO = 0.4\n  C0G = 0.34\n" + sand_row()), 2, "",
+                   {"continuation line", "before any material row"});
+}
+
+TEST(VpDataErrors, NoRowAtAll) {
+  expect_one_error(parse(""), 0, "", {"no material row"});
+  expect_one_error(parse("* only a comment\n\n"), 0, "", {"no material row"});
+}
+
+TEST(VpDataErrors, ErrorsAnywhereDiscardAllMaterials) {
+  const VpData d = parse(sand_row("A") + sand_row("B") + "  XX = 1\n" + sand_row("C"));
+  EXPECT_EQ(d.errors.size(), 1u) << ver::format_all(d.errors);
+  EXPECT_TRUE(d.materials.empty());
+  EXPECT_EQ(d.find("A"), nullptr);
+}
+
+TEST(VpDataErrors, ErrorCountIsCapped) {
+  std::string text;
+  for (int i = 0; i < 5000; ++i) text += "\x01\n";
+  const VpData d = parse(text);
+  ASSERT_EQ(d.errors.size(), 1001u);
+  EXPECT_TRUE(contains(d.errors.back().message, "too many errors"));
+  EXPECT_TRUE(d.materials.empty());
+}
+
+TEST(VpDataErrors, OversizedText) {
+  const std::string big(16u * 1024u * 1024u + 1u, ' ');
+  expect_one_error(parse(big), 0, "", {"16 MiB"});
+}
+
+// ---- validation --------------------------------------------------------------------------
+
+/// Parses SAND with one value replaced: exactly one diagnostic on `key`, at the line of
+/// `key` in the one-key-per-line row, whose message contains every part.
+void expect_invalid(const std::string& changed, const std::string& value, Key key,
+                    const std::vector<std::string>& parts) {
+  SCOPED_TRACE(changed + " = " + value);
+  expect_one_error(parse(row("SAND", with(sand_pairs(), changed, value))), line_of(key),
+                   std::string(ver::info(key).name), parts);
+}
+
+TEST(VpDataValidation, NonPositiveDensities) {
+  expect_invalid("RHO", "0", Key::RHO, {"(0, inf) g/cm3", "value 0 g/cm3"});
+  expect_invalid("RHO", "-0.4", Key::RHO, {"(0, inf) g/cm3"});
+  expect_invalid("RHOS", "0", Key::RHOS, {"(0, inf) g/cm3"});
+  expect_invalid("RHOS", "-2.65", Key::RHOS, {"(0, inf) g/cm3"});
+}
+
+TEST(VpDataValidation, PorousDensityBelowSolidDensity) {
+  expect_invalid("RHO", "2.65", Key::RHO,
+                 {"RHO = 2.65 g/cm3 (line 2)", "RHOS = 2.65 g/cm3 (line 5)", "rho0g < RHO < RHOS"});
+  expect_invalid("RHO", "3", Key::RHO, {"RHO = 3 g/cm3", "RHOS = 2.65 g/cm3"});
+  expect_invalid("RHOS", "0.3", Key::RHO, {"RHO = 0.4 g/cm3", "RHOS = 0.3 g/cm3"});
+}
+
+TEST(VpDataValidation, PorousDensityAboveGasDensity) {
+  // rho0g = 1.4 * 1e-4 / 0.34^2 = 0.00121107... g/cm3
+  expect_invalid("RHO", "0.001", Key::RHO, {"rho0g = GAMG*PRS0/C0G^2 = 0.00121107", "(0, 1)"});
+  expect_invalid("RHO", "0.0012", Key::RHO, {"RHO = 0.0012 g/cm3", "rho0g"});
+  expect_invalid("PRS0", "1", Key::RHO, {"rho0g", "12.11"});
+  expect_invalid("C0G", "1e-200", Key::C0G, {"rho0g = GAMG*PRS0/C0G^2 = inf", "positive finite"});
+  EXPECT_TRUE(parse(row("SAND", with(sand_pairs(), "RHO", "0.0013"))).ok());
+}
+
+TEST(VpDataValidation, GasExponentAboveOne) {
+  expect_invalid("GAMG", "1", Key::GAMG, {"(1, inf)"});
+  expect_invalid("GAMG", "0.5", Key::GAMG, {"(1, inf)"});
+}
+
+TEST(VpDataValidation, StartingConcentrationInUnitInterval) {
+  expect_invalid("TET00", "1", Key::TET00, {"[0, 1)"});
+  expect_invalid("TET00", "-0.1", Key::TET00, {"[0, 1)"});
+  EXPECT_TRUE(parse(row("SAND", with(sand_pairs(), "TET00", "0"))).ok());
+}
+
+TEST(VpDataValidation, StrainRatesDistinctAndRepresentable) {
+  expect_invalid("LGEP2", "-2", Key::LGEP2, {"LGEP2 = -2", "LGEP1 = -2", "LGEP2 != LGEP1"});
+  expect_invalid("LGEP1", "31", Key::LGEP1, {"[-30, 30] log10(1/s)"});
+  expect_invalid("LGEP2", "-400", Key::LGEP2, {"[-30, 30]"});
+}
+
+TEST(VpDataValidation, NonPositiveYield) {
+  expect_invalid("Y1C", "0", Key::Y1C, {"(0, inf) GPa"});
+  expect_invalid("Y2C", "-0.4", Key::Y2C, {"(0, inf) GPa"});
+  expect_invalid("Y2T", "0", Key::Y2T, {"(0, inf) GPa when Y1T > 0"});
+  expect_invalid("Y2T", "-1", Key::Y2T, {"(0, inf) GPa when Y1T > 0"});
+}
+
+TEST(VpDataValidation, YieldsMustGrowWithRate) {
+  expect_invalid("Y2C", "0.2", Key::Y2C, {"Y1C = 0.2 GPa (line 15)", "Y2C > Y1C"});
+  expect_invalid("Y2C", "0.1", Key::Y2C, {"Y2C = 0.1 GPa (line 16)"});
+  expect_invalid("Y2T", "0.1", Key::Y2T, {"Y2T > Y1T when LGEP2 > LGEP1"});
+  // rates swapped: both pairs now fall with rate
+  auto kv = with(with(sand_pairs(), "LGEP1", "3"), "LGEP2", "-2");
+  const VpData d = parse(row("SAND", kv));
+  ASSERT_EQ(d.errors.size(), 2u) << ver::format_all(d.errors);
+  EXPECT_EQ(d.errors[0].key, "Y2C");
+  EXPECT_EQ(d.errors[1].key, "Y2T");
+  EXPECT_EQ(d.errors[1].line, line_of(Key::Y2T));
+  // falling rate with equal yields
+  const VpData flat = parse(row("SAND", with(with(kv, "Y1C", "0.3"), "Y2C", "0.3")));
+  ASSERT_GE(flat.errors.size(), 1u);
+  EXPECT_EQ(flat.errors[0].key, "Y2C");
+  EXPECT_TRUE(contains(flat.errors[0].message, "Y2C < Y1C when LGEP2 < LGEP1"));
+  // rates and yields swapped together: valid
+  kv = with(with(with(with(kv, "Y1C", "0.4"), "Y2C", "0.2"), "Y1T", "0.4"), "Y2T", "0.2");
+  EXPECT_TRUE(parse(row("SAND", kv)).ok());
+}
+
+TEST(VpDataValidation, TensileYieldZeroIsInvalid) {
+  expect_invalid("Y1T", "0", Key::Y1T, {"tension = compression", "(-inf, 0)", "(0, inf) GPa"});
+}
+
+TEST(VpDataValidation, NegativeTensileYieldIgnoresY2T) {
+  for (const char* y2t : {"0", "-5", "0.1", "0.4"}) {
+    auto kv = with(with(sand_pairs(), "Y1T", "-1"), "Y2T", y2t);
+    EXPECT_TRUE(parse(row("SAND", kv)).ok()) << y2t;
+  }
+}
+
+// Every key's own bound is enforced: one diagnostic on that key and its line.
+TEST(VpDataValidation, EveryBoundedKeyRejectsAnOutOfRangeValue) {
+  for (const ver::KeyInfo& k : ver::kKeys) {
+    std::string bad;
+    switch (k.bound) {
+      case ver::Bound::kPositive:
+        bad = "0";
+        break;
+      case ver::Bound::kNonNegative:
+        bad = "-1";
+        break;
+      case ver::Bound::kAboveOne:
+        bad = "1";
+        break;
+      case ver::Bound::kUnitInterval:
+        bad = "1";
+        break;
+      case ver::Bound::kTensileYield:
+        bad = "0";
+        break;
+      case ver::Bound::kFinite:
+        bad = k.key == Key::BET ? "" : "1e3";  // LGEP: |LGEP| <= 30
+        break;
+    }
+    if (bad.empty()) continue;
+    expect_invalid(std::string(k.name), bad, k.key, {"allowed range"});
+  }
+}
+
+TEST(VpDataValidation, ValidateUsesTheRecordsKeyLines) {
+  const VpData d = ver::read_vp_data(kShipped);
+  ASSERT_TRUE(d.ok());
+  ver::MaterialRecord r = d.materials[0];
+  r.file = "deck";
+  for (std::size_t i = 0; i < ver::kKeyCount; ++i) r.key_line[i] = 100 + static_cast<int>(i);
+  EXPECT_TRUE(ver::validate(r).empty());
+  r.input[Key::TET00] = 1.0;
+  r.input[Key::BET] = std::nan("");
+  const auto errors = ver::validate(r);
+  ASSERT_EQ(errors.size(), 2u) << ver::format_all(errors);
+  EXPECT_EQ(errors[0].key, "BET");
+  EXPECT_EQ(errors[0].line, 100 + static_cast<int>(ver::index(Key::BET)));
+  EXPECT_TRUE(contains(errors[0].message, "(-inf, inf)"));
+  EXPECT_EQ(errors[1].key, "TET00");
+  EXPECT_EQ(errors[1].file, "deck");
+  EXPECT_EQ(errors[1].line, 100 + static_cast<int>(ver::index(Key::TET00)));
+}
+
+// ---- robustness --------------------------------------------------------------------------
+
+int count_lines(std::string_view text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1;
+}
+
+void expect_all_or_nothing(const std::string& text) {
+  const VpData d = ver::parse_vp_data(text, "fuzz");
+  ASSERT_NE(d.materials.empty(), d.errors.empty()) << ver::format_all(d.errors);
+  for (const ver::Diagnostic& e : d.errors) {
+    ASSERT_EQ(e.file, "fuzz");
+    ASSERT_GE(e.line, 0);
+    ASSERT_LE(e.line, count_lines(text));
+    ASSERT_FALSE(e.message.empty());
+  }
+  for (const ver::MaterialRecord& m : d.materials) {
+    ASSERT_FALSE(m.name.empty());
+    ASSERT_TRUE(ver::validate(m).empty());
+  }
+}
+
+TEST(VpDataRobustness, RandomBytes) {
+  std::mt19937 rng(20240601u);
+  std::uniform_int_distribution<int> length(0, 512);
+  std::uniform_int_distribution<int> byte(0, 255);
+  const std::string alphabet = "SAND RHO=0.4 C0G cog,\t\n\n  #!*$\"d.e-+1234567890";
+  std::uniform_int_distribution<std::size_t> pick(0, alphabet.size() - 1);
+  for (int i = 0; i < 20000; ++i) {
+    std::string text(static_cast<std::size_t>(length(rng)), '\0');
+    for (char& c : text) {
+      c = i % 2 == 0 ? static_cast<char>(byte(rng)) : alphabet[pick(rng)];
+    }
+    expect_all_or_nothing(text);
+    if (HasFatalFailure()) return;
+  }
+}
+
+TEST(VpDataRobustness, MutationsOfTheShippedFile) {
+  const std::string shipped = read_all(kShipped);
+  ASSERT_FALSE(shipped.empty());
+  std::mt19937 rng(12345u);
+  std::uniform_int_distribution<std::size_t> position(0, shipped.size() - 1);
+  std::uniform_int_distribution<int> byte(0, 255);
+  std::vector<std::string> lines;
+  for (std::size_t b = 0, e; b < shipped.size(); b = e + 1) {
+    e = std::min(shipped.find('\n', b), shipped.size());
+    lines.push_back(shipped.substr(b, e - b + 1));
+  }
+  std::uniform_int_distribution<std::size_t> line(0, lines.size() - 1);
+  for (int i = 0; i < 6000; ++i) {
+    std::string text;
+    switch (i % 3) {
+      case 0:
+        text = shipped;
+        for (int flips = 1 + i % 4; flips > 0; --flips) {
+          text[position(rng)] = static_cast<char>(byte(rng));
+        }
+        break;
+      case 1:
+        text = shipped.substr(0, position(rng));
+        break;
+      default: {
+        const std::size_t dup = line(rng);
+        for (std::size_t k = 0; k < lines.size(); ++k) {
+          text += lines[k];
+          if (k == dup) text += lines[k];
+        }
+      }
+    }
+    expect_all_or_nothing(text);
+    if (HasFatalFailure()) return;
+  }
+}
+
+// ---- files -------------------------------------------------------------------------------
+
+TEST(VpDataFile, MissingFileNamesThePath) {
+  const std::string path = "/nonexistent-vp-dir/VP_data_missing";
+  const VpData d = ver::read_vp_data(path);
+  ASSERT_EQ(d.errors.size(), 1u);
+  EXPECT_TRUE(d.materials.empty());
+  EXPECT_EQ(d.errors[0].file, path);
+  EXPECT_TRUE(contains(d.errors[0].message, path)) << d.errors[0].message;
+}
+
+TEST(VpDataFile, DirectoryIsAnError) {
+  const VpData d = ver::read_vp_data(VER_DATA_DIR);
+  ASSERT_EQ(d.errors.size(), 1u);
+  EXPECT_TRUE(contains(d.errors[0].message, "directory"));
+}
+
+TEST(VpDataFile, FileOver16MiBIsAnError) {
+  const std::filesystem::path path =
+      std::filesystem::path(testing::TempDir()) / "test_vp_data_oversized.tmp";
+  {
+    std::ofstream out(path, std::ios::binary);
+    const std::string comment = "*" + std::string(1023, '-') + "\n";  // 1 KiB
+    for (int i = 0; i < 16 * 1024; ++i) out << comment;
+    out << sand_row();
+  }
+  const VpData d = ver::read_vp_data(path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(d.errors.size(), 1u) << ver::format_all(d.errors);
+  EXPECT_EQ(d.errors[0].file, path.string());
+  EXPECT_TRUE(contains(d.errors[0].message, "16 MiB"));
+  EXPECT_TRUE(d.materials.empty());
+}
+
+TEST(VpDataFile, ReadsCrLfFileInBinary) {
+  const std::filesystem::path path =
+      std::filesystem::path(testing::TempDir()) / "test_vp_data_crlf.tmp";
+  std::string text = sand_row();
+  std::string crlf;
+  for (char c : text) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << crlf;
+  }
+  const VpData d = ver::read_vp_data(path);
+  std::filesystem::remove(path);
+  ASSERT_TRUE(d.ok()) << ver::format_all(d.errors);
+  EXPECT_EQ(d.materials.at(0).input[Key::AHTS], 400.0);
+}
+
+}  // namespace
