@@ -45,8 +45,8 @@ inline EntropySolve solve_log_sum_exp(double l1, double k1, double l2, double k2
     r.iterations = it;
     // k_max |step| bounds the relative change of the steeper phase temperature; the floor is
     // what round-off allows: a few ulps of g (|m| + |lnB|) and a few ulps of S itself.
-    const double floor = 4.0 * kEps *
-                         ((std::abs(m) + std::abs(lnB) + 1.0) * k_max / dg + k_max * std::abs(S));
+    const double floor =
+        4.0 * kEps * ((std::abs(m) + std::abs(lnB) + 1.0) * k_max / dg + k_max * std::abs(S));
     if (k_max * std::abs(step) <= std::max(tolerance, floor)) {
       r.S = S - step;
       r.converged = true;

@@ -47,7 +47,7 @@ bool expand_to_sign_change(F&& f, double x0, double f0, double dir, double x_lim
 
 struct Window {
   EosStatus status = EosStatus::kOk;
-  double a = 0.0, b = 0.0;     // edges in x
+  double a = 0.0, b = 0.0;  // edges in x
   bool a_is_theta_zero = false;
   int evaluations = 0;
 };
@@ -68,9 +68,7 @@ Window find_window(Margin&& margin, double x_c, double x_theta0, const SolverOpt
   double a, fa, b, fb;
   if (expand_to_sign_change(margin, peak, m_peak, -1.0, x_min, a, fa, b, fb)) {
     const RootResult r = brent(margin, b, a, fb, fa, kXTolerance, 0.0, o.max_iterations);
-    w.a = std::max(r.x, b) + 0.0;
-    // keep the edge on the admissible side
-    w.a = margin(r.x) > 0.0 ? r.x : a;
+    w.a = margin(r.x) > 0.0 ? r.x : a;  // keep the edge on the admissible side
     w.evaluations += r.iterations;
   } else {
     w.a = x_min;  // admissible down to theta -> 0, where the gas pressure diverges
@@ -86,10 +84,16 @@ Window find_window(Margin&& margin, double x_c, double x_theta0, const SolverOpt
   return w;
 }
 
+struct Balance {
+  EosStatus status = EosStatus::kOk;
+  int iterations = 0;
+  double x = 0.0;
+};
+
 /// Balance root on the window; `gap` is the normalized pressure gap (NaN outside the window).
 template <class Gap>
-EquilibriumPoint balance(Gap&& gap, const Window& w, const SolverOptions& o) {
-  EquilibriumPoint out;
+Balance balance(Gap&& gap, const Window& w, const SolverOptions& o) {
+  Balance out;
   out.iterations = w.evaluations;
   if (w.status != EosStatus::kOk) {
     out.status = w.status;
@@ -104,7 +108,7 @@ EquilibriumPoint balance(Gap&& gap, const Window& w, const SolverOptions& o) {
   const RootResult r = brent(gap, w.a, w.b, fa, fb, kXTolerance, 0.0, o.max_iterations);
   out.iterations += r.iterations;
   out.status = r.converged ? EosStatus::kOk : EosStatus::kNoConvergence;
-  out.isv.theta = r.x;  // x for now; the callers convert
+  out.x = r.x;
   return out;
 }
 
@@ -149,11 +153,12 @@ EquilibriumPoint pte_state(const MixtureConstants& k, double rho, double e, doub
       x_c = brent(cold, a, b, fa, fb, kXTolerance, 0.0, options.max_iterations).x;
   }
   const double x_theta0 = std::log(rho * (1.0 - c) / s.rho0);
-  const Window w = find_window(temperature, x_c, x_theta0, options);
-  out = balance(gap, w, options);
-  if (out.status == EosStatus::kBelowColdCurve) out.status = EosStatus::kNoEquilibrium;
+  const Balance found = balance(gap, find_window(temperature, x_c, x_theta0, options), options);
+  out.status =
+      found.status == EosStatus::kBelowColdCurve ? EosStatus::kNoEquilibrium : found.status;
+  out.iterations = found.iterations;
   if (out.status != EosStatus::kOk) return out;
-  const double x = out.isv.theta;
+  const double x = found.x;
   const double theta = theta_of(x), T = temperature(x);
   const double rho1 = rho * c / theta, rho2 = rho2_of(x);
   const double S1 = gas_entropy(k.gas, rho1, T), S2 = solid_entropy(s, rho2, T);
@@ -191,9 +196,8 @@ EquilibriumPoint pe_state(const MixtureConstants& k, double rho, double e, const
     const MixtureIsv t = with_theta(x);
     if (!(t.theta > 0.0)) return std::nan("");
     const PhaseSplit ph = split(rho, 0.0, t);
-    const double cold_solid =
-        solid_potential(s, ph.rho2, 0.0, ph.q2).e -
-        s.cv * s.T0 * std::exp(s.gamma * std::log(ph.rho2 / s.rho0));
+    const double cold_solid = solid_potential(s, ph.rho2, 0.0, ph.q2).e -
+                              s.cv * s.T0 * std::exp(s.gamma * std::log(ph.rho2 / s.rho0));
     return e - (c * -k.gas.cv * k.gas.T0 + (1.0 - c) * cold_solid);
   };
   auto gap = [&](double x) {
@@ -211,19 +215,17 @@ EquilibriumPoint pe_state(const MixtureConstants& k, double rho, double e, const
     };
     double a, fa, b, fb;
     const double c0 = cold(0.0);
-    if (std::isfinite(c0) &&
-        expand_to_sign_change(cold, 0.0, c0, c0 < 0.0 ? 1.0 : -1.0,
-                              c0 < 0.0 ? std::log(1e3) : -20.0, a, fa, b, fb))
+    if (std::isfinite(c0) && expand_to_sign_change(cold, 0.0, c0, c0 < 0.0 ? 1.0 : -1.0,
+                                                   c0 < 0.0 ? std::log(1e3) : -20.0, a, fa, b, fb))
       x_c = brent(cold, a, b, fa, fb, kXTolerance, 0.0, options.max_iterations).x;
   }
   const double x_theta0 = std::log(rho * (1.0 - c) / s.rho0);
-  // Near the window edges the entropy solve sees S -> -inf; stay a hair inside.
-  Window w = find_window(margin, x_c, x_theta0, options);
-  const EquilibriumPoint found = balance(gap, w, options);
-  out.status = found.status == EosStatus::kBelowColdCurve ? EosStatus::kNoEquilibrium : found.status;
+  const Balance found = balance(gap, find_window(margin, x_c, x_theta0, options), options);
+  out.status =
+      found.status == EosStatus::kBelowColdCurve ? EosStatus::kNoEquilibrium : found.status;
   out.iterations = found.iterations;
   if (out.status != EosStatus::kOk) return out;
-  out.isv = with_theta(found.isv.theta);
+  out.isv = with_theta(found.x);
   out.state = energy_form(k, rho, e, out.isv, options);
   if (out.state.status != EosStatus::kOk) out.status = out.state.status;
   return out;

@@ -80,8 +80,8 @@ HugoniotPoint hugoniot_point(const MixtureConstants& k, const HugoniotOrigin& o,
     out.status = EosStatus::kNoEquilibrium;
     return out;
   }
-  const RootResult r = brent(residual, lo, hi, f_lo, f_hi, kRootTolerance, 0.0,
-                             options.max_iterations);
+  const RootResult r =
+      brent(residual, lo, hi, f_lo, f_hi, kRootTolerance, 0.0, options.max_iterations);
   out.iterations = r.iterations;
   out.T = std::exp(r.x);
   const ShockedState st = shocked_state(k, o, p, out.T, options.max_iterations);
@@ -105,7 +105,8 @@ std::vector<HugoniotPoint> hugoniot(const MixtureConstants& k, const HugoniotOri
   if (n < 2 || !(p_min > 0.0 && p_max > p_min)) return points;
   points.reserve(static_cast<std::size_t>(n));
   const double ratio = std::log(p_max / p_min) / (n - 1);
-  for (int i = 0; i < n; ++i) points.push_back(hugoniot_point(k, o, p_min * std::exp(ratio * i), options));
+  for (int i = 0; i < n; ++i)
+    points.push_back(hugoniot_point(k, o, p_min * std::exp(ratio * i), options));
   return points;
 }
 

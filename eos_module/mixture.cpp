@@ -36,10 +36,8 @@ ThermalTerms temperature_terms(const MixtureConstants& k, const PhaseSplit& ph,
   ThermalTerms t;
   t.k1 = 1.0 / (2.0 * c * k.gas.cv);
   t.k2 = 1.0 / (2.0 * m2 * k.solid.cv);
-  t.l1 = std::log(k.gas.T0) + (k.gas.gamma - 1.0) * std::log(ph.rho1 / k.gas.rho0) +
-         isv.chi * t.k1;
-  t.l2 = std::log(k.solid.T0) + k.solid.gamma * std::log(ph.rho2 / k.solid.rho0) -
-         isv.chi * t.k2;
+  t.l1 = std::log(k.gas.T0) + (k.gas.gamma - 1.0) * std::log(ph.rho1 / k.gas.rho0) + isv.chi * t.k1;
+  t.l2 = std::log(k.solid.T0) + k.solid.gamma * std::log(ph.rho2 / k.solid.rho0) - isv.chi * t.k2;
   return t;
 }
 
@@ -122,9 +120,9 @@ MixturePoint energy_form(const MixtureConstants& k, double rho, double e, const 
   const ThermalTerms t = temperature_terms(k, ph, isv);
   // Energy: e = cold + c cvg T1 + (1-c) cvs T2; the thermal terms are exp(l + ln(m cv) + k S).
   const double cold_gas = -k.gas.cv * k.gas.T0;
-  const double cold_solid = solid_potential(k.solid, ph.rho2, 0.0, ph.q2).e -
-                            k.solid.cv * k.solid.T0 *
-                                std::exp(k.solid.gamma * std::log(ph.rho2 / k.solid.rho0));
+  const double cold_solid =
+      solid_potential(k.solid, ph.rho2, 0.0, ph.q2).e -
+      k.solid.cv * k.solid.T0 * std::exp(k.solid.gamma * std::log(ph.rho2 / k.solid.rho0));
   const double B = e - (c * cold_gas + (1.0 - c) * cold_solid);
   if (!(B > 0.0)) {
     out.status = EosStatus::kBelowColdCurve;
@@ -132,8 +130,7 @@ MixturePoint energy_form(const MixtureConstants& k, double rho, double e, const 
   }
   const EntropySolve r = solve_log_sum_exp(t.l1 + std::log(c * k.gas.cv), t.k1,
                                            t.l2 + std::log((1.0 - c) * k.solid.cv), t.k2,
-                                           std::log(B), options.tolerance,
-                                           options.max_iterations);
+                                           std::log(B), options.tolerance, options.max_iterations);
   out = evaluate(k, rho, r.S, isv);
   out.iterations = r.iterations;
   if (!r.converged) out.status = EosStatus::kNoConvergence;

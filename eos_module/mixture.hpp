@@ -35,14 +35,14 @@ struct MixturePoint {
   double rho = 0.0;
   double e = 0.0;
   double S = 0.0;
-  Thermo mix;          // p, T, (frozen) cs2 and the four host derivatives
-  double cs = 0.0;     // sqrt(cs2), 0 when cs2 <= 0
+  Thermo mix;       // p, T, (frozen) cs2 and the four host derivatives
+  double cs = 0.0;  // sqrt(cs2), 0 when cs2 <= 0
   PhaseSplit phases;
-  Thermo gas, solid;   // phase states: p1, T1, p2 (shear energy included), T2, ...
-  double G2 = 0.0;     // shear modulus of the solid at rho2
-  Deviator5 s2{};      // solid stress deviator 2 G2 rho2 e2_ij (eq. 13)
-  double Pi0 = 0.0;    // (p2 - p1 - s2_ij rho2 e2_ij) / rho (eq. 8), drives compaction
-  double Psi = 0.0;    // (T1 - T2) / 2 (eq. 8), drives heat exchange
+  Thermo gas, solid;  // phase states: p1, T1, p2 (shear energy included), T2, ...
+  double G2 = 0.0;    // shear modulus of the solid at rho2
+  Deviator5 s2{};     // solid stress deviator 2 G2 rho2 e2_ij (eq. 13)
+  double Pi0 = 0.0;   // (p2 - p1 - s2_ij rho2 e2_ij) / rho (eq. 8), drives compaction
+  double Psi = 0.0;   // (T1 - T2) / 2 (eq. 8), drives heat exchange
 };
 
 /// e(rho, S) of the mixture with its derivatives at fixed extra variables (eq. 7).

@@ -54,7 +54,8 @@ inline Potential solid_potential(const SolidConstants& s, double rho, double S, 
   // cold compression a0^2/(2 alpha^2) (delta^alpha - 1)^2
   const double C = a2 / (2.0 * s.alpha * s.alpha) * dam1 * dam1;
   const double C_r = a2 / (s.alpha * rho) * dam1 * da;
-  const double C_rr = a2 / (s.alpha * r2) * ((2.0 * s.alpha - 1.0) * da * da - (s.alpha - 1.0) * da);
+  const double C_rr =
+      a2 / (s.alpha * r2) * ((2.0 * s.alpha - 1.0) * da * da - (s.alpha - 1.0) * da);
   // shear energy b0^2 rho^2 delta^beta q
   const double W = s.b0 * s.b0 * r2 * std::exp(s.beta * ld) * q;
   const double W_r = (s.beta + 2.0) * W / rho;

@@ -14,14 +14,14 @@ namespace ver {
 inline constexpr double kReferenceTemperatureK = 293.0;
 
 struct GlobalConstants {
-  double p0 = 0.0;                       // ambient pressure, GPa (from PRS0)
-  double T0 = kReferenceTemperatureK;    // reference temperature, K
+  double p0 = 0.0;                     // ambient pressure, GPa (from PRS0)
+  double T0 = kReferenceTemperatureK;  // reference temperature, K
 };
 
 /// Which form of eq. 17 is used for the relaxation-time fit.
 enum class YieldFitForm {
-  kAsPrinted,      // eq. 17 as printed: M term ln(1 + (M / 2 N0) (Y / 2G))
-  kSelfConsistent, // M term with eps = s / 2G, s = sqrt(2/3) Y: ln(1 + (M / N0) sqrt(2/3) Y / 2G)
+  kAsPrinted,       // eq. 17 as printed: M term ln(1 + (M / 2 N0) (Y / 2G))
+  kSelfConsistent,  // M term with eps = s / 2G, s = sqrt(2/3) Y: ln(1 + (M / N0) sqrt(2/3) Y / 2G)
 };
 
 /// tau0 (model time units, 10 us) and D0 (GPa) of eq. 15 fitted by eq. 17.
@@ -41,7 +41,7 @@ struct DerivedConstants {
   double edot1 = 0.0;       // 10^LGEP1 1/s in model units (1 / 10 us)
   double edot2 = 0.0;       // 10^LGEP2 1/s in model units
   RelaxationFit compression;
-  RelaxationFit tension;    // equals compression when Y1T < 0
+  RelaxationFit tension;  // equals compression when Y1T < 0
   YieldFitForm fit_form = YieldFitForm::kAsPrinted;
 };
 

@@ -22,7 +22,7 @@ struct MaterialRecord {
   std::string name;  // upper case, as the row is keyed
   VerInput input;    // the 27 values, model input units
   std::string file;
-  int first_line = 0;                    // line of the row's name
+  int first_line = 0;                     // line of the row's name
   std::array<int, kKeyCount> key_line{};  // line where each key was given
 };
 

@@ -10,10 +10,12 @@
 
 namespace ver {
 
+// clang-format off
 enum class Key : std::size_t {
   RHO, C0G, GAMG, RHOS, C0S, B0S, ALF, BET, GAMS, CVS, PRS0, LGEP1, LGEP2, Y1C, Y2C,
   Y1T, Y2T, AN2, AM2, TET00, PCR, ANCR, PSI00, D0, AKG, AKS, AHTS,
 };
+// clang-format on
 inline constexpr std::size_t kKeyCount = 27;
 
 /// How a key's value is bounded on its own (cross-key rules live in the validator).
@@ -36,6 +38,7 @@ struct KeyInfo {
   std::string_view unit;  // model input unit, for messages and docs
 };
 
+// clang-format off
 inline constexpr std::array<KeyInfo, kKeyCount> kKeys{{
     {Key::RHO, "RHO", "", units::kDensity, Bound::kPositive, "initial density of the porous material rho0", "g/cm3"},
     {Key::C0G, "C0G", "COG", units::kVelocity, Bound::kPositive, "sound velocity of the gas c0 (eq. 14)", "km/s"},
@@ -65,9 +68,14 @@ inline constexpr std::array<KeyInfo, kKeyCount> kKeys{{
     {Key::AKS, "AKS", "", units::kConductivity, Bound::kPositive, "thermal conductivity of the solid k2 (eq. 18)", "g cm/(10us)^3/K"},
     {Key::AHTS, "AHTS", "", units::kDimensionless, Bound::kNonNegative, "heat exchange coefficient A_S (eq. 18)", "1"},
 }};
+// clang-format on
 
-constexpr std::size_t index(Key k) { return static_cast<std::size_t>(k); }
-constexpr const KeyInfo& info(Key k) { return kKeys[index(k)]; }
+constexpr std::size_t index(Key k) {
+  return static_cast<std::size_t>(k);
+}
+constexpr const KeyInfo& info(Key k) {
+  return kKeys[index(k)];
+}
 
 /// The UI array: the 27 inputs of one material exactly as read (model input units).
 struct VerInput {

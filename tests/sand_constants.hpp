@@ -7,13 +7,13 @@
 
 namespace ver::test {
 
-inline constexpr double kP0 = 1.0e-4;   // 1 bar in GPa
-inline constexpr double kT0 = 293.0;    // K
-inline constexpr double kC0g = 0.34;    // km/s
+inline constexpr double kP0 = 1.0e-4;  // 1 bar in GPa
+inline constexpr double kT0 = 293.0;   // K
+inline constexpr double kC0g = 0.34;   // km/s
 inline constexpr double kGamG = 1.4;
-inline constexpr double kRho0 = 0.4;    // g/cm3
-inline constexpr double kRho0s = 2.65;  // g/cm3
-inline constexpr double kRho0g = kGamG * kP0 / (kC0g * kC0g);              // 0.00121107266 g/cm3
+inline constexpr double kRho0 = 0.4;                                         // g/cm3
+inline constexpr double kRho0s = 2.65;                                       // g/cm3
+inline constexpr double kRho0g = kGamG * kP0 / (kC0g * kC0g);                // 0.00121107266 g/cm3
 inline constexpr double kCvg = kC0g * kC0g / (kGamG * (kGamG - 1.0) * kT0);  // (km/s)^2/K
 inline constexpr double kTheta0 = (kRho0s - kRho0) / (kRho0s - kRho0g);
 inline constexpr double kC0 = kTheta0 * kRho0g / kRho0;

@@ -95,7 +95,8 @@ TEST(MixtureEos, PotentialDerivativesMatchFiniteDifferences) {
     const double hr = 1e-6 * b.rho;
     const double de_drho = (e_at(b.rho + hr, b.S, b.isv) - e_at(b.rho - hr, b.S, b.isv)) / (2 * hr);
     const double energy_scale = std::abs(m.e) + k.solid.cv * m.mix.T;
-    EXPECT_NEAR(de_drho * b.rho * b.rho, m.mix.p, 1e-7 * (std::abs(m.mix.p) + energy_scale * b.rho));
+    EXPECT_NEAR(de_drho * b.rho * b.rho, m.mix.p,
+                1e-7 * (std::abs(m.mix.p) + energy_scale * b.rho));
     const double hS = 1e-7 * k.solid.cv;
     const double de_dS = (e_at(b.rho, b.S + hS, b.isv) - e_at(b.rho, b.S - hS, b.isv)) / (2 * hS);
     EXPECT_NEAR(de_dS / m.mix.T, 1.0, 1e-6);

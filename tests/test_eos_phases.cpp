@@ -54,8 +54,8 @@ TEST(SolidEos, ShearStressIsTheStrainDerivative) {
   for (double delta : {0.7, 1.0, 2.0}) {
     const double rho = delta * s.rho0;
     const double q = 1e-6, h = 1e-9;
-    const double de_dq = (solid_potential(s, rho, 0.0, q + h).e -
-                          solid_potential(s, rho, 0.0, q - h).e) / (2 * h);
+    const double de_dq =
+        (solid_potential(s, rho, 0.0, q + h).e - solid_potential(s, rho, 0.0, q - h).e) / (2 * h);
     EXPECT_NEAR(de_dq / (solid_shear_modulus(s, rho) * rho), 1.0, 1e-7);
   }
 }

@@ -13,14 +13,18 @@ namespace {
 
 using test::sand;
 
-HugoniotOrigin pte_origin() { return origin(sand(), HugoniotKind::kPte, test::kRho0, test::kC0); }
-HugoniotOrigin solid_origin() { return origin(sand(), HugoniotKind::kSolid, 0.0, 0.0); }
+HugoniotOrigin pte_origin() {
+  return origin(sand(), HugoniotKind::kPte, test::kRho0, test::kC0);
+}
+HugoniotOrigin solid_origin() {
+  return origin(sand(), HugoniotKind::kSolid, 0.0, 0.0);
+}
 
 void expect_rankine_hugoniot(const HugoniotPoint& h, const HugoniotOrigin& o) {
   const double p0 = test::kP0, v0 = 1.0 / o.rho0, v = 1.0 / h.rho;
   EXPECT_NEAR(o.rho0 * h.Us, h.rho * (h.Us - h.up), 1e-12 * o.rho0 * h.Us);  // mass
-  EXPECT_NEAR(h.p - p0, o.rho0 * h.Us * h.up, 1e-12 * h.p);                   // momentum
-  EXPECT_NEAR(h.e, 0.5 * (h.p + p0) * (v0 - v), 1e-12 * h.p * v0);            // energy
+  EXPECT_NEAR(h.p - p0, o.rho0 * h.Us * h.up, 1e-12 * h.p);                  // momentum
+  EXPECT_NEAR(h.e, 0.5 * (h.p + p0) * (v0 - v), 1e-12 * h.p * v0);           // energy
 }
 
 TEST(Hugoniot, RankineHugoniotConditionsHold) {
