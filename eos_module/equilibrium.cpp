@@ -45,6 +45,17 @@ bool expand_to_sign_change(F&& f, double x0, double f0, double dir, double x_lim
   return false;
 }
 
+/// x where the solid's zero-temperature pressure `cold(x)` vanishes (0 when none is found).
+template <class Cold>
+double zero_cold_pressure(Cold&& cold, const SolverOptions& o) {
+  const double c0 = cold(0.0);
+  double a, fa, b, fb;
+  if (std::isfinite(c0) && expand_to_sign_change(cold, 0.0, c0, c0 < 0.0 ? 1.0 : -1.0,
+                                                 c0 < 0.0 ? std::log(1e3) : -20.0, a, fa, b, fb))
+    return brent(cold, a, b, fa, fb, kXTolerance, 0.0, o.max_iterations).x;
+  return 0.0;
+}
+
 struct Window {
   EosStatus status = EosStatus::kOk;
   double a = 0.0, b = 0.0;  // edges in x
@@ -144,14 +155,8 @@ EquilibriumPoint pte_state(const MixtureConstants& k, double rho, double e, doub
     const double p2 = thermo_from(solid_potential(s, rho2, solid_entropy(s, rho2, T), 0.0), rho2).p;
     return (p1 - p2) / (std::abs(p1) + std::abs(p2));
   };
-  double x_c = 0.0;
-  {
-    auto cold = [&](double x) { return solid_cold_pressure(s, rho2_of(x), 0.0); };
-    double a, fa, b, fb;
-    if (expand_to_sign_change(cold, 0.0, cold(0.0), cold(0.0) < 0.0 ? 1.0 : -1.0,
-                              cold(0.0) < 0.0 ? std::log(1e3) : -20.0, a, fa, b, fb))
-      x_c = brent(cold, a, b, fa, fb, kXTolerance, 0.0, options.max_iterations).x;
-  }
+  const double x_c = zero_cold_pressure(
+      [&](double x) { return solid_cold_pressure(s, rho2_of(x), 0.0); }, options);
   const double x_theta0 = std::log(rho * (1.0 - c) / s.rho0);
   const Balance found = balance(gap, find_window(temperature, x_c, x_theta0, options), options);
   out.status =
@@ -195,10 +200,7 @@ EquilibriumPoint pe_state(const MixtureConstants& k, double rho, double e, const
   auto margin = [&](double x) {
     const MixtureIsv t = with_theta(x);
     if (!(t.theta > 0.0)) return std::nan("");
-    const PhaseSplit ph = split(rho, 0.0, t);
-    const double cold_solid = solid_potential(s, ph.rho2, 0.0, ph.q2).e -
-                              s.cv * s.T0 * std::exp(s.gamma * std::log(ph.rho2 / s.rho0));
-    return e - (c * -k.gas.cv * k.gas.T0 + (1.0 - c) * cold_solid);
+    return e - cold_energy(k, split(rho, 0.0, t), c);
   };
   auto gap = [&](double x) {
     const MixtureIsv t = with_theta(x);
@@ -207,18 +209,12 @@ EquilibriumPoint pe_state(const MixtureConstants& k, double rho, double e, const
       return std::nan("");
     return -m.Pi0 * rho / (std::abs(m.gas.p) + std::abs(m.solid.p));  // p1 - p2 + s2:rho2 e2
   };
-  double x_c = 0.0;
-  {
-    auto cold = [&](double x) {
-      const PhaseSplit ph = split(rho, 0.0, with_theta(x));
-      return solid_cold_pressure(s, ph.rho2, ph.q2);
-    };
-    double a, fa, b, fb;
-    const double c0 = cold(0.0);
-    if (std::isfinite(c0) && expand_to_sign_change(cold, 0.0, c0, c0 < 0.0 ? 1.0 : -1.0,
-                                                   c0 < 0.0 ? std::log(1e3) : -20.0, a, fa, b, fb))
-      x_c = brent(cold, a, b, fa, fb, kXTolerance, 0.0, options.max_iterations).x;
-  }
+  const double x_c = zero_cold_pressure(
+      [&](double x) {
+        const PhaseSplit ph = split(rho, 0.0, with_theta(x));
+        return solid_cold_pressure(s, ph.rho2, ph.q2);
+      },
+      options);
   const double x_theta0 = std::log(rho * (1.0 - c) / s.rho0);
   const Balance found = balance(gap, find_window(margin, x_c, x_theta0, options), options);
   out.status =

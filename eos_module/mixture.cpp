@@ -108,6 +108,14 @@ MixturePoint evaluate(const MixtureConstants& k, double rho, double S, const Mix
   return out;
 }
 
+double cold_energy(const MixtureConstants& k, const PhaseSplit& ph, double c) {
+  const SolidConstants& s = k.solid;
+  const double cold_gas = -k.gas.cv * k.gas.T0;
+  const double cold_solid = solid_potential(s, ph.rho2, 0.0, ph.q2).e -
+                            s.cv * s.T0 * std::exp(s.gamma * std::log(ph.rho2 / s.rho0));
+  return c * cold_gas + (1.0 - c) * cold_solid;
+}
+
 MixturePoint energy_form(const MixtureConstants& k, double rho, double e, const MixtureIsv& isv,
                          const SolverOptions& options) {
   MixturePoint out;
@@ -119,11 +127,7 @@ MixturePoint energy_form(const MixtureConstants& k, double rho, double e, const 
   const PhaseSplit ph = split(rho, 0.0, isv);
   const ThermalTerms t = temperature_terms(k, ph, isv);
   // Energy: e = cold + c cvg T1 + (1-c) cvs T2; the thermal terms are exp(l + ln(m cv) + k S).
-  const double cold_gas = -k.gas.cv * k.gas.T0;
-  const double cold_solid =
-      solid_potential(k.solid, ph.rho2, 0.0, ph.q2).e -
-      k.solid.cv * k.solid.T0 * std::exp(k.solid.gamma * std::log(ph.rho2 / k.solid.rho0));
-  const double B = e - (c * cold_gas + (1.0 - c) * cold_solid);
+  const double B = e - cold_energy(k, ph, c);
   if (!(B > 0.0)) {
     out.status = EosStatus::kBelowColdCurve;
     return out;

@@ -51,6 +51,10 @@ Potential mixture_potential(const MixtureConstants& k, double rho, double S, con
 /// Direct evaluation at (rho, S).
 MixturePoint evaluate(const MixtureConstants& k, double rho, double S, const MixtureIsv& isv);
 
+/// Zero-temperature limit of the mixture energy at the phase densities and strain of `ph`: the
+/// energy form has a solution only for e above it.
+double cold_energy(const MixtureConstants& k, const PhaseSplit& ph, double c);
+
 /// Energy form: (rho, e, ISVs) -> S by safeguarded Newton, then everything else.
 MixturePoint energy_form(const MixtureConstants& k, double rho, double e, const MixtureIsv& isv,
                          const SolverOptions& options = {});
