@@ -18,6 +18,7 @@ namespace {
 constexpr double kXTolerance = 1e-15;
 constexpr double kStep = 0.01;  // first bracket-expansion step in x
 constexpr int kExpansions = 80;
+constexpr double kXMax = 6.907755278982137;  // ln(1000): rho2 up to 1000 rho0s
 
 /// Zero-temperature pressure of the solid (p is linear in T for eq. 11).
 double solid_cold_pressure(const SolidConstants& s, double rho2, double q) {
@@ -85,8 +86,10 @@ Window find_window(Margin&& margin, double x_c, double x_theta0, const SolverOpt
     w.a = x_min;  // admissible down to theta -> 0, where the gas pressure diverges
     w.a_is_theta_zero = true;
   }
-  if (!expand_to_sign_change(margin, peak, m_peak, +1.0, std::log(1e3), a, fa, b, fb)) {
-    w.status = EosStatus::kNoEquilibrium;
+  if (!expand_to_sign_change(margin, peak, m_peak, +1.0, kXMax, a, fa, b, fb)) {
+    // Admissible up to the largest compression searched (very hot states): that is the edge.
+    w.b = kXMax;
+    w.evaluations += kExpansions;
     return w;
   }
   const RootResult r = brent(margin, a, b, fa, fb, kXTolerance, 0.0, o.max_iterations);
@@ -110,15 +113,15 @@ Balance balance(Gap&& gap, const Window& w, const SolverOptions& o) {
     out.status = w.status;
     return out;
   }
-  const double fa = gap(w.a), fb = gap(w.b);
-  out.iterations += 2;
-  if (!(std::isfinite(fa) && std::isfinite(fb) && fa > 0.0 && fb < 0.0)) {
-    out.status = EosStatus::kNoEquilibrium;
-    return out;
-  }
+  // The edges are zero-temperature states (or theta -> 0): the gap there is +1 on the expanded
+  // side and -1 on the compressed side by construction, and need not be evaluated.
+  const double fa = 1.0, fb = -1.0;
   const RootResult r = brent(gap, w.a, w.b, fa, fb, kXTolerance, 0.0, o.max_iterations);
   out.iterations += r.iterations;
   out.status = r.converged ? EosStatus::kOk : EosStatus::kNoConvergence;
+  // A converged bracket whose gap did not vanish was not a sign change of the true gap.
+  if (out.status == EosStatus::kOk && !(std::abs(gap(r.x)) < 1e-6))
+    out.status = EosStatus::kNoEquilibrium;
   out.x = r.x;
   return out;
 }
@@ -202,19 +205,21 @@ EquilibriumPoint pe_state(const MixtureConstants& k, double rho, double e, const
     if (!(t.theta > 0.0)) return std::nan("");
     return e - cold_energy(k, split(rho, 0.0, t), c);
   };
-  auto gap = [&](double x) {
-    const MixtureIsv t = with_theta(x);
-    const MixturePoint m = energy_form(k, rho, e, t, options);
-    if (m.status != EosStatus::kOk && m.status != EosStatus::kImaginarySoundSpeed)
-      return std::nan("");
-    return -m.Pi0 * rho / (std::abs(m.gas.p) + std::abs(m.solid.p));  // p1 - p2 + s2:rho2 e2
-  };
   const double x_c = zero_cold_pressure(
       [&](double x) {
         const PhaseSplit ph = split(rho, 0.0, with_theta(x));
         return solid_cold_pressure(s, ph.rho2, ph.q2);
       },
       options);
+  auto gap = [&](double x) {
+    const MixtureIsv t = with_theta(x);
+    const MixturePoint m = energy_form(k, rho, e, t, options);
+    // Within a hair of the window's edges a phase temperature underflows: the zero-temperature
+    // limit of the gap is then its sign, +1 on the expanded side of x_c and -1 beyond.
+    if (m.status != EosStatus::kOk && m.status != EosStatus::kImaginarySoundSpeed)
+      return x < x_c ? 1.0 : -1.0;
+    return -m.Pi0 * rho / (std::abs(m.gas.p) + std::abs(m.solid.p));  // p1 - p2 + s2:rho2 e2
+  };
   const double x_theta0 = std::log(rho * (1.0 - c) / s.rho0);
   const Balance found = balance(gap, find_window(margin, x_c, x_theta0, options), options);
   out.status =

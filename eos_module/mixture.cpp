@@ -14,6 +14,12 @@ bool finite_deviator(const Deviator5& d) {
   return true;
 }
 
+bool all_finite(const Thermo& t) {
+  return std::isfinite(t.p) && std::isfinite(t.T) && std::isfinite(t.cs2) &&
+         std::isfinite(t.dp_drho_T) && std::isfinite(t.dp_dT_rho) && std::isfinite(t.de_drho_T) &&
+         std::isfinite(t.de_dT_rho);
+}
+
 EosStatus check(double rho, double x, const MixtureIsv& isv) {
   if (!(std::isfinite(rho) && rho > 0.0 && std::isfinite(x) && std::isfinite(isv.chi) &&
         finite_deviator(isv.e) && finite_deviator(isv.lambda)))
@@ -100,7 +106,10 @@ MixturePoint evaluate(const MixtureConstants& k, double rho, double S, const Mix
   const double s2_rho_e2 = 2.0 * out.G2 * ph.rho2 * ph.rho2 * ph.q2;
   out.Pi0 = (out.solid.p - out.gas.p - s2_rho_e2) / rho;  // eq. 8
   out.Psi = 0.5 * (out.gas.T - out.solid.T);
-  if (!(out.mix.cs2 > 0.0)) {
+  if (!(out.gas.T > 0.0 && out.solid.T > 0.0 && all_finite(out.mix) && all_finite(out.gas) &&
+        all_finite(out.solid))) {
+    out.status = EosStatus::kOutOfRange;
+  } else if (!(out.mix.cs2 > 0.0)) {
     out.status = EosStatus::kImaginarySoundSpeed;
   } else {
     out.cs = std::sqrt(out.mix.cs2);

@@ -11,9 +11,14 @@ enum class EosStatus : int {
   kNoConvergence = 4,        // iteration cap reached
   kImaginarySoundSpeed = 5,  // (dp/drho)_S <= 0: the state is mechanically unstable (tension)
   kNoEquilibrium = 6,        // no equilibrium state exists for the given (rho, e)
+  kOutOfRange = 7,           // a phase temperature or derivative under/overflows double range
 };
 
+/// A sentence for messages.
 const char* describe(EosStatus status);
+
+/// A short snake_case name for tables and CSV columns ("ok", "below_cold_curve", ...).
+const char* name(EosStatus status);
 
 /// Controls of every Newton / bracketing iteration in the EOS.
 struct SolverOptions {

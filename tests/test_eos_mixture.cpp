@@ -229,6 +229,15 @@ TEST(MixtureEos, BadInputIsReported) {
   EXPECT_EQ(energy_form(k, 0.4, -1.0, isv).status, EosStatus::kBelowColdCurve);
 }
 
+TEST(MixtureEos, UnderflowingPhaseTemperatureIsReported) {
+  // theta -> 1 at fixed chi: the gas expands by 1e6 times its volume and T1 underflows to 0;
+  // its derivatives would be 0/0. Reported, never returned as ok.
+  MixtureIsv isv = reference_isv();
+  isv.theta = 1.0 - 1e-6;
+  const MixturePoint m = temperature_form(sand(), 0.4, 293.0, isv);
+  EXPECT_EQ(m.status, EosStatus::kOutOfRange);
+}
+
 TEST(MixtureEos, IterationCapIsReported) {
   const auto k = sand();
   const Built b = build(k, {50.0, 2.0, 1e6, 3000.0, 0.0});

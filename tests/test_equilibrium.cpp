@@ -42,6 +42,18 @@ TEST(Pte, StatesAreInPressureAndTemperatureEquilibrium) {
   }
 }
 
+TEST(Pte, VeryHotStatesHaveAnEquilibrium) {
+  // Strong shocks: e of ~1e3 (km/s)^2 exceeds the cold energy of the solid even at 1000 times
+  // its reference density, so the T > 0 window reaches the end of the search range.
+  const auto k = sand();
+  for (double e : {800.0, 982.869, 5000.0}) {
+    const EquilibriumPoint q = pte_state(k, 1.87174, e, kC0);
+    ASSERT_EQ(q.status, EosStatus::kOk) << e << " " << describe(q.status);
+    EXPECT_NEAR(q.state.gas.T / q.state.solid.T, 1.0, 1e-10);
+    EXPECT_GT(q.state.mix.T, 1e6);
+  }
+}
+
 TEST(Pe, MatchesPteWhenGivenThePteEntropySplit) {
   const auto k = sand();
   for (double rho : {0.4, 1.5, 2.5}) {

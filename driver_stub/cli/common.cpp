@@ -51,23 +51,7 @@ LoadedMaterial load(const GlobalOptions& global, std::string_view name, YieldFit
 }
 
 std::string_view status_name(eos::EosStatus status) {
-  switch (status) {
-    case eos::EosStatus::kOk:
-      return "ok";
-    case eos::EosStatus::kBadInput:
-      return "bad_input";
-    case eos::EosStatus::kFractionOutOfRange:
-      return "fraction_out_of_range";
-    case eos::EosStatus::kBelowColdCurve:
-      return "below_cold_curve";
-    case eos::EosStatus::kNoConvergence:
-      return "no_convergence";
-    case eos::EosStatus::kImaginarySoundSpeed:
-      return "imaginary_sound_speed";
-    case eos::EosStatus::kNoEquilibrium:
-      return "no_equilibrium";
-  }
-  return "unknown";
+  return eos::name(status);
 }
 
 std::string number(double value) {
