@@ -1,0 +1,27 @@
+// Model levels: which physics a material carries (SPEC section 3; chosen per material by the
+// optional VP_data keys of docs/vp_data.md). Each level is its own code path in the update.
+#pragma once
+
+#include "eos_module/status.hpp"
+
+namespace ver {
+
+enum class HeatExchange : int {
+  kKinetic = 0,      // d chi/dt = -omega (eq. 5, 18), backward Euler
+  kAdiabatic = 1,    // no exchange: chi is frozen
+  kEquilibrium = 2,  // instantaneous temperature equilibrium: T1 = T2 after every step
+};
+
+enum class Compaction : int {
+  kKinetic = 0,      // d theta/dt = -psi (eq. 4, 9, 23), backward Euler
+  kEquilibrium = 1,  // instantaneous pressure equilibrium: Pi0 = 0 after every step
+};
+
+struct ModelLevels {
+  bool strength = true;  // rate-sensitive strength of the solid (eq. 2, 3, 15)
+  HeatExchange heat = HeatExchange::kKinetic;
+  Compaction compaction = Compaction::kKinetic;
+  eos::SolverOptions solver;  // tolerance and iteration cap of every iteration in the update
+};
+
+}  // namespace ver

@@ -1,0 +1,319 @@
+#include "ep_module/update.hpp"
+
+#include <cmath>
+
+#include "common/roots.hpp"
+#include "eos_module/phases.hpp"
+#include "ep_module/compaction.hpp"
+#include "ep_module/heat_exchange.hpp"
+#include "ep_module/strength.hpp"
+
+namespace ver {
+
+const char* describe(UpdateStatus status) {
+  switch (status) {
+    case UpdateStatus::kOk:
+      return "ok";
+    case UpdateStatus::kBadInput:
+      return "non-finite or out-of-range argument";
+    case UpdateStatus::kEosFailure:
+      return "the state at n+1 is outside the EOS range";
+    case UpdateStatus::kNoConvergence:
+      return "an iteration of the update reached its cap";
+  }
+  return "unknown status";
+}
+
+UpdateConstants update_constants(const Material& m) {
+  UpdateConstants k;
+  k.eos = m.eos;
+  k.strength = {m.dc.compression, m.dc.tension, m.input[Key::AN2], m.input[Key::AM2]};
+  k.compaction = {m.input[Key::TET00], m.input[Key::PCR], m.input[Key::ANCR], m.input[Key::PSI00]};
+  k.heat = {m.input[Key::AKG], m.input[Key::AKS], m.input[Key::AHTS], m.input[Key::D0]};
+  return k;
+}
+
+namespace {
+
+using eos::Deviator5;
+using eos::MixtureIsv;
+using eos::MixturePoint;
+
+bool finite(const Deviator5& d) {
+  for (double x : d)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+bool valid(const CellInput& in, const CeIsv& isv) {
+  for (double x : in.D)
+    if (!std::isfinite(x)) return false;
+  return std::isfinite(in.dt) && in.dt >= 0.0 && std::isfinite(in.rho_new) && in.rho_new > 0.0 &&
+         std::isfinite(in.p_old) && isv.c > 0.0 && isv.c < 1.0 && isv.theta > 0.0 &&
+         isv.theta < 1.0 && std::isfinite(isv.chi) && finite(isv.e) && finite(isv.lambda) &&
+         std::isfinite(isv.rho_old) && isv.rho_old > 0.0 && std::isfinite(isv.S_old);
+}
+
+/// The thermodynamic frame of the step: rho at n+1, S at n, the solid's elastic specific strain
+/// a = e_ij - theta lambda_ij (rho2 e2_ij = rho a) at n; theta and chi are the unknowns.
+struct Frame {
+  const UpdateConstants& k;
+  const ModelLevels& levels;
+  double rho, S, dt, theta_old, chi_old;
+  Deviator5 a;
+  double c;
+};
+
+/// Extra variables at trial (theta, chi) under the convention e1_ij = 0 (SPEC section 2):
+/// lambda = -a, e = (1 - theta) a.
+MixtureIsv trial_isv(const Frame& f, double theta, double chi) {
+  MixtureIsv isv;
+  isv.c = f.c;
+  isv.theta = theta;
+  isv.chi = chi;
+  for (int i = 0; i < 5; ++i) {
+    isv.lambda[i] = -f.a[i];
+    isv.e[i] = (1.0 - theta) * f.a[i];
+  }
+  return isv;
+}
+
+struct HeatStep {
+  double chi = 0.0;
+  int iterations = 0;
+  bool converged = true;
+};
+
+/// chi at n+1 for a trial theta, by the model level of the heat exchange.
+HeatStep heat_step(const Frame& f, double theta) {
+  HeatStep out;
+  if (f.levels.heat == HeatExchange::kAdiabatic) {
+    out.chi = f.chi_old;
+    return out;
+  }
+  const eos::PhaseSplit ph = eos::split(f.rho, f.S, trial_isv(f, theta, f.chi_old));
+  const double r_n = std::log(eos::gas_temperature(f.k.eos.gas, ph.rho1, ph.S1) /
+                              eos::solid_temperature(f.k.eos.solid, ph.rho2, ph.S2));
+  const double kappa = 0.5 / (f.c * f.k.eos.gas.cv) + 0.5 / ((1.0 - f.c) * f.k.eos.solid.cv);
+  double r = 0.0;  // kEquilibrium: T1 = T2
+  if (f.levels.heat == HeatExchange::kKinetic) {
+    const double beta = 2.0 * kappa * f.dt * heat_transfer_coefficient(f.k.heat, theta) / f.rho;
+    const RatioSolve s = solve_temperature_ratio(r_n, beta, f.levels.solver.tolerance,
+                                                 f.levels.solver.max_iterations);
+    r = s.r;
+    out.iterations = s.iterations;
+    out.converged = s.converged;
+  }
+  out.chi = f.chi_old + (r - r_n) / kappa;
+  return out;
+}
+
+struct Trial {
+  MixturePoint state;
+  HeatStep heat;
+};
+
+Trial trial(const Frame& f, double theta) {
+  Trial t;
+  t.heat = heat_step(f, theta);
+  t.state = eos::evaluate(f.k.eos, f.rho, f.S, trial_isv(f, theta, t.heat.chi));
+  return t;
+}
+
+bool usable(const MixturePoint& m) {
+  return m.status == eos::EosStatus::kOk || m.status == eos::EosStatus::kImaginarySoundSpeed;
+}
+
+struct CompactionStep {
+  double theta = 0.0;
+  int iterations = 0;
+  int heat_iterations = 0;
+  bool converged = true;
+};
+
+/// Brent on [a, b] for residual(theta), with fa, fb of opposite signs.
+template <class Residual>
+CompactionStep refine(const Frame& f, Residual&& residual, double a, double b, double fa,
+                      double fb) {
+  CompactionStep out;
+  const double x_tol = f.levels.solver.tolerance * std::min(f.theta_old, 1.0 - f.theta_old);
+  const RootResult r = brent(residual, a, b, fa, fb, x_tol, 0.0, f.levels.solver.max_iterations);
+  out.theta = r.x;
+  out.iterations = r.iterations;
+  out.converged = r.converged;
+  return out;
+}
+
+/// Kinetic compaction: G(theta) = theta - theta_n + dt Pi0(theta) psi0(theta) = 0 (eq. 4, 9, 23,
+/// backward Euler). Its root lies between theta0(p) and theta_n when Pi0 > 0 (pores close) and
+/// between theta_n and 1 when Pi0 < 0 (the gas pushes them open).
+CompactionStep kinetic_compaction(const Frame& f, double theta0, bool& failed) {
+  int heat_its = 0;
+  auto G = [&](double theta) {
+    const Trial t = trial(f, theta);
+    heat_its += t.heat.iterations;
+    if (!usable(t.state) || !t.heat.converged) failed = true;
+    return theta - f.theta_old + f.dt * t.state.Pi0 * psi0(f.k.compaction, theta, theta0);
+  };
+  CompactionStep out;
+  out.theta = f.theta_old;
+  const double g_old = G(f.theta_old);
+  if (g_old == 0.0 || failed) {
+    out.heat_iterations = heat_its;
+    return out;
+  }
+  double a, b, fa, fb;
+  if (g_old > 0.0) {
+    a = std::max(theta0, 0.0);
+    if (a <= 0.0) a = 0.5 * f.theta_old;
+    fa = G(a);
+    for (int i = 0; i < 200 && fa >= 0.0; ++i) fa = G(a *= 0.5);  // only when theta0 == 0
+    b = f.theta_old;
+    fb = g_old;
+  } else {
+    a = f.theta_old;
+    fa = g_old;
+    b = f.theta_old + 0.5 * (1.0 - f.theta_old);
+    fb = G(b);
+    for (int i = 0; i < 200 && fb <= 0.0; ++i) fb = G(b = 1.0 - 0.5 * (1.0 - b));
+  }
+  out = refine(f, G, a, b, fa, fb);
+  out.heat_iterations = heat_its;
+  return out;
+}
+
+/// Instantaneous pressure equilibrium: the psi00 -> inf limit of the kinetic, so theta moves to
+/// the root of Pi0 = 0 but, as in eq. 23, never below theta0(p) and not at all from theta_n <=
+/// theta0(p).
+CompactionStep equilibrium_compaction(const Frame& f, double theta0, bool& failed) {
+  CompactionStep out;
+  out.theta = f.theta_old;
+  if (!(f.theta_old > theta0)) return out;
+  int heat_its = 0;
+  auto Pi0 = [&](double theta) {
+    const Trial t = trial(f, theta);
+    heat_its += t.heat.iterations;
+    if (!usable(t.state) || !t.heat.converged) failed = true;
+    return t.state.Pi0 * f.rho / (std::abs(t.state.gas.p) + std::abs(t.state.solid.p));
+  };
+  const double p_old = Pi0(f.theta_old);
+  if (p_old == 0.0 || failed) return out;
+  double a, b, fa, fb;
+  if (p_old > 0.0) {  // compaction: Pi0 rises with theta, so search below
+    b = f.theta_old;
+    fb = p_old;
+    a = std::max(theta0, 0.5 * f.theta_old);
+    fa = Pi0(a);
+    for (int i = 0; i < 200 && fa > 0.0 && a > theta0; ++i) fa = Pi0(a = std::max(theta0, 0.5 * a));
+    if (fa > 0.0) {  // stopped by theta0(p) before Pi0 vanished
+      out.theta = a;
+      out.heat_iterations = heat_its;
+      return out;
+    }
+  } else {
+    a = f.theta_old;
+    fa = p_old;
+    b = f.theta_old + 0.5 * (1.0 - f.theta_old);
+    fb = Pi0(b);
+    for (int i = 0; i < 200 && fb < 0.0; ++i) fb = Pi0(b = 1.0 - 0.5 * (1.0 - b));
+  }
+  auto negated = [&](double theta) { return -Pi0(theta); };  // refine wants fa, fb of any sign
+  out = refine(f, negated, a, b, -fa, -fb);
+  out.heat_iterations = heat_its;
+  return out;
+}
+
+/// 5-storage deviatoric part of the 6-component symmetric tensor D.
+Deviator5 deviatoric(const Sym6& D) {
+  const double tr3 = (D[0] + D[1] + D[2]) / 3.0;
+  return {D[0] - tr3, D[1] - tr3, D[3], D[4], D[5]};
+}
+
+Sym6 full(const Deviator5& s) {
+  return {s[0], s[1], -(s[0] + s[1]), s[2], s[3], s[4]};
+}
+
+}  // namespace
+
+CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, const CellInput& in,
+                       CeIsv& isv) {
+  CellResult out;
+  if (!valid(in, isv)) {
+    out.status = UpdateStatus::kBadInput;
+    return out;
+  }
+  Frame f{k, levels, in.rho_new, isv.S_old, in.dt, isv.theta, isv.chi, {}, isv.c};
+  for (int i = 0; i < 5; ++i) f.a[i] = isv.e[i] - isv.theta * isv.lambda[i];  // rho2 e2 = rho a
+
+  // 1-2. theta and chi at n+1 (VEREXD), each by its model level.
+  const double theta0 = theta0_of_pressure(k.compaction, in.p_old);
+  bool failed = false;
+  const CompactionStep cs = levels.compaction == Compaction::kKinetic
+                                ? kinetic_compaction(f, theta0, failed)
+                                : equilibrium_compaction(f, theta0, failed);
+  const Trial t = trial(f, cs.theta);
+  out.compaction_iterations = cs.iterations;
+  out.heat_iterations = cs.heat_iterations + t.heat.iterations;
+  if (failed || !usable(t.state)) {
+    out.status = UpdateStatus::kEosFailure;
+    return out;
+  }
+  if (!cs.converged || !t.heat.converged) {
+    out.status = UpdateStatus::kNoConvergence;
+    return out;
+  }
+  const MixturePoint& m = t.state;
+  const double theta = cs.theta, chi = t.heat.chi, T = m.mix.T;
+
+  // 3-4. Elastic trial and implicit return of the solid (VERSIG, VERRLX): da/dt = D'/rho - a/tau.
+  Deviator5 a{};
+  double dS_strength = 0.0;
+  if (levels.strength) {
+    const double rho_half = 0.5 * (isv.rho_old + in.rho_new);
+    const Deviator5 Dd = deviatoric(in.D);
+    Deviator5 a_trial;
+    for (int i = 0; i < 5; ++i) a_trial[i] = f.a[i] + in.dt * Dd[i] / rho_half;
+    const double G2 = m.G2;
+    const double to_stress = 2.0 * G2 * in.rho_new;  // s2 = 2 G2 rho2 e2 = 2 G2 rho a (eq. 13)
+    const double s_trial = to_stress * std::sqrt(eos::contract(a_trial, a_trial));
+    const RelaxationFit& fit = in.p_old < 0.0 ? k.strength.tension : k.strength.compression;
+    const ReturnSolve r = stress_return(fit, k.strength.N0, k.strength.M, G2, s_trial, in.dt,
+                                        levels.solver.tolerance, levels.solver.max_iterations);
+    out.strength_iterations = r.iterations;
+    if (!r.converged) {
+      out.status = UpdateStatus::kNoConvergence;
+      return out;
+    }
+    const double scale = s_trial > 0.0 ? r.s / s_trial : 1.0;
+    Deviator5 relaxed{};
+    for (int i = 0; i < 5; ++i) {
+      a[i] = scale * a_trial[i];
+      relaxed[i] = a_trial[i] - a[i];
+    }
+    Deviator5 s2{};
+    for (int i = 0; i < 5; ++i) s2[i] = to_stress * a[i];
+    dS_strength = (1.0 - theta) * eos::contract(s2, relaxed) / T;  // eq. 20, phi2 term
+    Deviator5 s_mix{};
+    for (int i = 0; i < 5; ++i) s_mix[i] = (1.0 - theta) * s2[i];  // eq. 7
+    out.s = full(s_mix);
+    out.usm = in.rho_new * m.mix.cs2 + 4.0 / 3.0 * (1.0 - theta) * G2;
+  } else {
+    out.usm = in.rho_new * m.mix.cs2;
+  }
+
+  // Entropy production of the step (eq. 20): every part is >= 0 by construction.
+  out.dS_compaction = m.Pi0 * (f.theta_old - theta) / T;
+  out.dS_heat = m.Psi * (f.chi_old - chi) / T;
+  out.dS_strength = dS_strength;
+  out.entropy_production = out.dS_compaction + out.dS_heat + out.dS_strength;
+
+  isv.theta = theta;
+  isv.chi = chi;
+  for (int i = 0; i < 5; ++i) {
+    isv.lambda[i] = -a[i];
+    isv.e[i] = (1.0 - theta) * a[i];
+  }
+  return out;
+}
+
+}  // namespace ver

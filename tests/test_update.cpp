@@ -1,0 +1,268 @@
+// The Lagrangian constitutive update of one cell (SPEC section 3).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "eos_module/phases.hpp"
+#include "ep_module/update.hpp"
+
+namespace ver {
+namespace {
+
+Material sand() {
+  MaterialResult r = load_material(VER_DATA_DIR "/VP_data", "SAND");
+  EXPECT_TRUE(r.material.has_value()) << format_all(r.errors);
+  return *r.material;
+}
+
+CeIsv initial(const Material& m) {
+  CeIsv isv;
+  isv.c = m.dc.c_init;
+  isv.theta = m.dc.theta_init;
+  isv.rho_old = m.input[Key::RHO];
+  return isv;
+}
+
+/// Uniaxial strain along x from rho_old to rho_new over dt.
+CellInput uniaxial(double rho_old, double rho_new, double dt, double p_old) {
+  CellInput in;
+  in.D = {-std::log(rho_new / rho_old) / dt, 0, 0, 0, 0, 0};
+  in.dt = dt;
+  in.rho_new = rho_new;
+  in.p_old = p_old;
+  return in;
+}
+
+eos::MixtureIsv eos_isv(const CeIsv& c) {
+  return {c.e, c.c, c.theta, c.chi, c.lambda};
+}
+
+TEST(Update, ElasticLimitGivesTwoGTimesTheDeviatoricStrain) {
+  const Material m = sand();
+  UpdateConstants k = update_constants(m);
+  k.strength.compression.tau0 *= 1e9;  // nearly elastic
+  k.compaction.psi00 = 0.0;            // keep theta fixed
+  ModelLevels levels;
+  levels.heat = HeatExchange::kAdiabatic;
+  CeIsv isv = initial(m);
+  const double rho0 = isv.rho_old, rho1 = rho0 * 1.0001, dt = 1e-4;
+  const CellInput in = uniaxial(rho0, rho1, dt, m.gc.p0);
+  const CellResult r = update_cell(k, levels, in, isv);
+  ASSERT_EQ(r.status, UpdateStatus::kOk) << describe(r.status);
+  EXPECT_EQ(isv.theta, m.dc.theta_init);
+  const double rho2 = rho1 * (1 - isv.c) / (1 - isv.theta);
+  const double G2 = eos::solid_shear_modulus(k.eos.solid, rho2);
+  // deviatoric strain increment of the step: dt D' with D' = D - tr(D)/3; s = (1-theta) 2 G2
+  // rho_new dt D' / rho_half (the solid carries the deviator, eq. 7, 13)
+  const double Dxx = in.D[0], factor = rho1 / (0.5 * (rho0 + rho1));
+  EXPECT_NEAR(r.s[0], (1 - isv.theta) * 2 * G2 * factor * dt * (2.0 / 3.0) * Dxx,
+              1e-8 * std::abs(r.s[0]));
+  EXPECT_NEAR(r.s[1], (1 - isv.theta) * 2 * G2 * factor * dt * (-1.0 / 3.0) * Dxx,
+              1e-8 * std::abs(r.s[1]));
+  EXPECT_DOUBLE_EQ(r.s[2], r.s[1]);
+  EXPECT_NEAR(r.dS_strength, 0.0, 1e-12 * std::abs(r.s[0]));
+}
+
+TEST(Update, BackwardEulerResidualsVanish) {
+  const Material m = sand();
+  const UpdateConstants k = update_constants(m);
+  ModelLevels levels;
+  CeIsv isv = initial(m);
+  const double dt = 1e-2;  // 0.1 us
+  const CellInput in = uniaxial(isv.rho_old, 0.6, dt, 0.05);
+  const CeIsv before = isv;
+  const CellResult r = update_cell(k, levels, in, isv);
+  ASSERT_EQ(r.status, UpdateStatus::kOk) << describe(r.status);
+  EXPECT_LT(isv.theta, before.theta);  // compacted
+  // Re-evaluate the state in which theta and chi were solved: (rho_new, S_n), the returned theta
+  // and chi, and the strains at n (zero here; the stress return comes after, SPEC section 3).
+  eos::MixtureIsv e = eos_isv(isv);
+  e.e = before.e;
+  e.lambda = before.lambda;
+  const eos::MixturePoint s = eos::evaluate(k.eos, in.rho_new, before.S_old, e);
+  const double theta0 = theta0_of_pressure(k.compaction, in.p_old);
+  const double psi = s.Pi0 * psi0(k.compaction, isv.theta, theta0);
+  EXPECT_NEAR(isv.theta - before.theta + dt * psi, 0.0, 1e-12);  // eq. 4
+  const double h = heat_transfer_coefficient(k.heat, isv.theta);
+  const double T1 = s.gas.T, T2 = s.solid.T;
+  const double omega = s.Psi * 2 * (h / in.rho_new) * (T1 + T2) / (T1 * T2);  // eq. 18
+  EXPECT_NEAR(isv.chi - before.chi + dt * omega, 0.0,
+              1e-10 * std::abs(dt * omega) + 1e-18);  // eq. 5
+  EXPECT_GE(r.dS_compaction, 0.0);
+  EXPECT_GE(r.dS_heat, 0.0);
+  EXPECT_GE(r.dS_strength, 0.0);
+}
+
+TEST(Update, HeatExchangeLevels) {
+  const Material m = sand();
+  UpdateConstants k = update_constants(m);
+  k.compaction.psi00 = 0.0;  // theta fixed: the phase temperatures move by chi alone
+  for (HeatExchange level :
+       {HeatExchange::kKinetic, HeatExchange::kAdiabatic, HeatExchange::kEquilibrium}) {
+    ModelLevels levels;
+    levels.heat = level;
+    CeIsv isv = initial(m);
+    isv.S_old = 6.0 * isv.c * k.eos.gas.cv;  // with chi = S all of it in the gas: T1 = e^6 T0
+    isv.chi = isv.S_old;
+    const eos::MixturePoint s0 = eos::evaluate(k.eos, isv.rho_old, isv.S_old, eos_isv(isv));
+    const double r0 = std::log(s0.gas.T / s0.solid.T);
+    ASSERT_NEAR(r0, 6.0, 1e-12);
+    const double chi_before = isv.chi;
+    // At rest, 20 steps of 10 us: the exchange time of the 0.1 mm grains is much shorter.
+    CellResult r;
+    for (int step = 0; step < 20; ++step) {
+      r = update_cell(k, levels, uniaxial(isv.rho_old, isv.rho_old, 1.0, 0.0), isv);
+      ASSERT_EQ(r.status, UpdateStatus::kOk);
+    }
+    const eos::MixturePoint s = eos::evaluate(k.eos, isv.rho_old, isv.S_old, eos_isv(isv));
+    const double ratio = s.gas.T / s.solid.T;
+    if (level == HeatExchange::kAdiabatic) {
+      EXPECT_EQ(isv.chi, chi_before);
+      EXPECT_EQ(r.dS_heat, 0.0);
+      EXPECT_NEAR(std::log(ratio), r0, 1e-12);
+    } else {
+      EXPECT_NEAR(ratio, 1.0, level == HeatExchange::kEquilibrium ? 1e-12 : 1e-9)
+          << static_cast<int>(level);
+      EXPECT_LT(isv.chi, chi_before);  // entropy moved from the gas to the solid
+    }
+  }
+}
+
+TEST(Update, KineticHeatExchangeStepIsBetweenTheLimits) {
+  const Material m = sand();
+  const UpdateConstants k = update_constants(m);
+  CeIsv start = initial(m);
+  start.S_old = 6.0 * start.c * k.eos.gas.cv;
+  start.chi = start.S_old;
+  for (double dt : {1e-6, 1e-3, 1.0, 1e3}) {
+    CeIsv isv = start;
+    const CellResult r = update_cell(k, ModelLevels{}, uniaxial(0.4, 0.4, dt, 0.0), isv);
+    ASSERT_EQ(r.status, UpdateStatus::kOk);
+    const eos::MixturePoint s = eos::evaluate(k.eos, 0.4, isv.S_old, eos_isv(isv));
+    const double ratio = std::log(s.gas.T / s.solid.T);
+    EXPECT_GT(ratio, 0.0) << dt;
+    EXPECT_LT(ratio, 6.0) << dt;
+    EXPECT_GT(r.dS_heat, 0.0) << dt;
+  }
+}
+
+TEST(Update, EquilibriumCompactionBalancesPi0) {
+  const Material m = sand();
+  const UpdateConstants k = update_constants(m);
+  ModelLevels levels;
+  levels.compaction = Compaction::kEquilibrium;
+  levels.heat = HeatExchange::kAdiabatic;
+  levels.strength = false;  // Pi0 is balanced with the strains at n
+  CeIsv isv = initial(m);
+  const CellInput in = uniaxial(isv.rho_old, 0.5, 1e-3, 0.0);
+  const CellResult r = update_cell(k, levels, in, isv);
+  ASSERT_EQ(r.status, UpdateStatus::kOk);
+  const eos::MixturePoint s = eos::evaluate(k.eos, in.rho_new, isv.S_old, eos_isv(isv));
+  EXPECT_NEAR(s.Pi0 * in.rho_new, 0.0, 1e-10 * s.solid.p + 1e-13);
+  EXPECT_GT(isv.theta, theta0_of_pressure(k.compaction, 0.0));
+}
+
+TEST(Update, StressReturnSatisfiesTheImplicitEquation) {
+  const Material m = sand();
+  const UpdateConstants k = update_constants(m);
+  const double G = m.dc.G;
+  for (double s_trial : {1e-6, 0.1, 0.5, 2.0, 20.0}) {
+    for (double dt : {1e-8, 1e-3, 1.0, 1e5}) {
+      const ReturnSolve r = stress_return(k.strength.compression, k.strength.N0, k.strength.M, G,
+                                          s_trial, dt, 1e-14, 100);
+      ASSERT_TRUE(r.converged) << s_trial << " " << dt;
+      const double dt_tau = std::exp(
+          log_dt_over_tau(k.strength.compression, k.strength.N0, k.strength.M, G, r.s, dt));
+      EXPECT_NEAR(r.s * (1 + dt_tau), s_trial, 1e-12 * s_trial) << s_trial << " " << dt;
+      EXPECT_LE(r.s, s_trial);
+      EXPECT_GT(r.s, 0.0);
+    }
+  }
+}
+
+TEST(Update, SecondLawAndBoundsOnRandomSteps) {
+  const Material m = sand();
+  const UpdateConstants k = update_constants(m);
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int strength = 0; strength < 2; ++strength) {
+    ModelLevels levels;
+    levels.strength = strength == 1;
+    for (int i = 0; i < 300; ++i) {
+      CeIsv isv = initial(m);
+      isv.theta = 0.02 + 0.95 * u(gen);
+      isv.S_old = 1e-3 * u(gen);
+      isv.chi = 1e-4 * (u(gen) - 0.5);
+      isv.rho_old = isv.c * 0 + 0.4 * (1 + 3 * u(gen));
+      const double lambda = 1e-3 * (u(gen) - 0.5);
+      isv.lambda = {lambda, -0.5 * lambda, 0.1 * lambda, 0, 0};
+      for (int j = 0; j < 5; ++j) isv.e[j] = -(1 - isv.theta) * isv.lambda[j];
+      const double rho_new = isv.rho_old * std::exp(0.2 * (u(gen) - 0.3));
+      const double dt = std::pow(10.0, -6 + 8 * u(gen));
+      const CellInput in = uniaxial(isv.rho_old, rho_new, dt, 2.0 * (u(gen) - 0.2));
+      const CeIsv before = isv;
+      const CellResult r = update_cell(k, levels, in, isv);
+      if (r.status != UpdateStatus::kOk) {
+        EXPECT_EQ(r.status, UpdateStatus::kEosFailure) << describe(r.status);
+        EXPECT_EQ(isv.theta, before.theta);  // a failure leaves the state unchanged
+        continue;
+      }
+      EXPECT_GT(isv.theta, 0.0);
+      EXPECT_LT(isv.theta, 1.0);
+      EXPECT_GE(r.dS_compaction, 0.0) << i;
+      EXPECT_GE(r.dS_heat, 0.0) << i;
+      EXPECT_GE(r.dS_strength, 0.0) << i;
+      EXPECT_TRUE(std::isfinite(r.usm));
+      for (double s : r.s) EXPECT_TRUE(std::isfinite(s));
+    }
+  }
+}
+
+TEST(Update, ZeroTimeStepChangesNothing) {
+  const Material m = sand();
+  CeIsv isv = initial(m);
+  isv.lambda = {1e-4, 0, 0, 0, 0};
+  isv.e = {-(1 - isv.theta) * 1e-4, 0, 0, 0, 0};
+  const CeIsv before = isv;
+  CellInput in;
+  in.rho_new = isv.rho_old;
+  const CellResult r = update_cell(update_constants(m), ModelLevels{}, in, isv);
+  ASSERT_EQ(r.status, UpdateStatus::kOk);
+  EXPECT_EQ(isv.theta, before.theta);
+  EXPECT_EQ(isv.chi, before.chi);
+  EXPECT_DOUBLE_EQ(isv.lambda[0], before.lambda[0]);
+  EXPECT_EQ(r.entropy_production, 0.0);
+}
+
+TEST(Update, BadInputIsReportedAndChangesNothing) {
+  const Material m = sand();
+  const UpdateConstants k = update_constants(m);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const CeIsv good = initial(m);
+  auto expect_bad = [&](CellInput in, CeIsv isv) {
+    const CeIsv before = isv;
+    EXPECT_EQ(update_cell(k, ModelLevels{}, in, isv).status, UpdateStatus::kBadInput);
+    EXPECT_EQ(isv.theta, before.theta);
+  };
+  CellInput in = uniaxial(0.4, 0.41, 1e-3, 0.0);
+  CellInput bad = in;
+  bad.dt = -1.0;
+  expect_bad(bad, good);
+  bad = in;
+  bad.rho_new = 0.0;
+  expect_bad(bad, good);
+  bad = in;
+  bad.D[3] = nan;
+  expect_bad(bad, good);
+  CeIsv isv = good;
+  isv.theta = 1.0;
+  expect_bad(in, isv);
+  isv = good;
+  isv.rho_old = -1.0;
+  expect_bad(in, isv);
+}
+
+}  // namespace
+}  // namespace ver
