@@ -30,11 +30,13 @@ eos::MixtureConstants eos_constants(const VerInput& in, const GlobalConstants& g
   return k;
 }
 
-MaterialResult make_material(const MaterialRecord& record, YieldFitForm form) {
+MaterialResult make_material(const MaterialRecord& record, std::optional<YieldFitForm> form) {
   MaterialResult out;
   out.errors = validate(record);
   if (!out.errors.empty()) return out;
-  DerivedResult derived = derive(record.input, form);
+  MaterialOptions options = record.options;
+  if (form) options.fit = *form;
+  DerivedResult derived = derive(record.input, options.fit);
   for (Diagnostic& d : derived.errors) {
     d.file = record.file;
     d.line = record.first_line;
@@ -51,12 +53,13 @@ MaterialResult make_material(const MaterialRecord& record, YieldFitForm form) {
   m.gc = global_constants(record.input);
   m.dc = derived.dc;
   m.eos = eos_constants(m.input, m.gc, m.dc);
+  m.options = options;
   out.material = std::move(m);
   return out;
 }
 
 MaterialResult load_material(const std::filesystem::path& vp_data, std::string_view name,
-                             YieldFitForm form) {
+                             std::optional<YieldFitForm> form) {
   const VpData data = read_vp_data(vp_data);
   if (!data.ok()) return {std::nullopt, data.errors};
   const MaterialRecord* record = data.find(name);

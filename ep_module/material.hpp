@@ -22,6 +22,7 @@ struct Material {
   GlobalConstants gc;
   DerivedConstants dc;
   eos::MixtureConstants eos;
+  MaterialOptions options;  // model levels and solver controls (optional VP_data keys)
 
   /// Reference state of SPEC section 2: both phases at their reference densities, S = chi = 0.
   eos::MixtureIsv initial_isv() const;
@@ -36,11 +37,12 @@ struct MaterialResult {
 };
 
 /// From a validated VP_data record; diagnostics carry the record's file and line.
+/// The yield-fit form is the row's YFIT unless `form` overrides it.
 MaterialResult make_material(const MaterialRecord& record,
-                             YieldFitForm form = YieldFitForm::kAsPrinted);
+                             std::optional<YieldFitForm> form = std::nullopt);
 
 /// Reads `vp_data` and builds the material `name` (case-insensitive).
 MaterialResult load_material(const std::filesystem::path& vp_data, std::string_view name,
-                             YieldFitForm form = YieldFitForm::kAsPrinted);
+                             std::optional<YieldFitForm> form = std::nullopt);
 
 }  // namespace ver

@@ -54,13 +54,13 @@ ReturnSolve stress_return(const RelaxationFit& fit, double N0, double M, double 
   for (int it = 1; it <= max_iterations; ++it) {
     out.iterations = it;
     double next = u - g / slope;
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // safeguard: bisect
+    if (!(next >= lo && next <= hi)) next = 0.5 * (lo + hi);  // safeguard: bisect
     const double du = next - u;
     u = next;
     g = g_and_slope(u, slope);
     (g > 0.0 ? hi : lo) = u;
     if (std::abs(du) <= tolerance || g == 0.0) {
-      out.s = std::exp(u);
+      out.s = std::min(std::exp(u), s_trial);  // the root is <= s_trial; exp(ln x) may round up
       out.converged = true;
       return out;
     }

@@ -177,6 +177,7 @@ struct Row {
   MaterialRecord record;
   std::array<bool, kKeyCount> given{};
   std::array<bool, kKeyCount> as_alias{};
+  std::array<bool, kOptionCount> option_given{};
   int pairs = 0;
   bool active = false;
   bool broken = false;
@@ -200,6 +201,7 @@ class Parser {
   void check_complete(Row& r);
   void add_pairs(std::string_view data, int line);
   void add_pair(const vp_lex::Pair& p, int line);
+  void add_option(OptionKey key, const vp_lex::Pair& p, int line);
   std::string spelled(Key k, bool alias) const;
 
   std::string file_;
@@ -311,8 +313,10 @@ void Parser::add_pair(const vp_lex::Pair& p, int line) {
   const std::string upper = vp_lex::to_upper(p.key);
   const auto match = vp_lex::find_key(upper);
   if (!match) {
+    if (const auto option = find_option(upper)) return add_option(*option, p, line);
     return error(line, upper,
-                 fmt::format("unknown key {}; expected one of {}", upper, vp_lex::all_key_names()));
+                 fmt::format("unknown key {}; expected one of {} or the optional {}", upper,
+                             vp_lex::all_key_names(), all_option_names()));
   }
   const KeyInfo& k = info(match->key);
   const std::size_t i = index(k.key);
@@ -331,6 +335,25 @@ void Parser::add_pair(const vp_lex::Pair& p, int line) {
     return error(line, std::string(k.name), number_message(p.value, number.error, k));
   }
   row_.record.input[k.key] = number.value;
+}
+
+void Parser::add_option(OptionKey key, const vp_lex::Pair& p, int line) {
+  const std::size_t i = static_cast<std::size_t>(key);
+  const OptionInfo& o = kOptions[i];
+  const std::string name(o.name);
+  if (row_.option_given[i]) {
+    return error(line, name,
+                 fmt::format("key {} is given twice: first on line {}, again on line {}; "
+                             "expected each key once per row",
+                             name, row_.record.option_line[i], line));
+  }
+  row_.option_given[i] = true;
+  row_.record.option_line[i] = line;
+  const vp_lex::Number number = vp_lex::parse_number(p.value);
+  if (number.error != NumberError::kNone)
+    return error(line, name, fmt::format("value '{}' is not a number; {}", p.value, o.meaning));
+  if (auto message = apply_option(key, number.value, row_.record.options))
+    return error(line, name, std::move(*message));
 }
 
 void Parser::check_complete(Row& r) {

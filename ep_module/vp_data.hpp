@@ -14,6 +14,7 @@
 
 #include "ep_module/diagnostic.hpp"
 #include "ep_module/vp_keys.hpp"
+#include "ep_module/vp_options.hpp"
 
 namespace ver {
 
@@ -22,8 +23,10 @@ struct MaterialRecord {
   std::string name;  // upper case, as the row is keyed
   VerInput input;    // the 27 values, model input units
   std::string file;
-  int first_line = 0;                     // line of the row's name
-  std::array<int, kKeyCount> key_line{};  // line where each key was given
+  int first_line = 0;                           // line of the row's name
+  std::array<int, kKeyCount> key_line{};        // line where each key was given
+  MaterialOptions options;                      // optional keys (model levels, solver controls)
+  std::array<int, kOptionCount> option_line{};  // 0 when the option took its default
 };
 
 struct VpData {

@@ -737,3 +737,47 @@ TEST(VpDataFile, ReadsCrLfFileInBinary) {
 }
 
 }  // namespace
+
+// ---- optional keys: model levels and solver controls ------------------------------------
+
+TEST(VpDataOptions, DefaultsAreTheFullModel) {
+  const VpData d = parse(sand_row());
+  ASSERT_TRUE(d.ok()) << ver::format_all(d.errors);
+  const ver::MaterialOptions& o = d.materials[0].options;
+  EXPECT_TRUE(o.levels.strength);
+  EXPECT_EQ(o.levels.heat, ver::HeatExchange::kKinetic);
+  EXPECT_EQ(o.levels.compaction, ver::Compaction::kKinetic);
+  EXPECT_EQ(o.fit, ver::YieldFitForm::kAsPrinted);
+  EXPECT_EQ(o.levels.solver.tolerance, 1e-13);
+  EXPECT_EQ(o.levels.solver.max_iterations, 60);
+}
+
+TEST(VpDataOptions, AreReadWithTheirLines) {
+  const VpData d = parse(sand_row() +
+                         "  STRENGTH = 0  HEATX = 2\n  compact = 1, YFIT = 1 NTOL = 1d-10\n"
+                         "  NMAXIT = 25\n");
+  ASSERT_TRUE(d.ok()) << ver::format_all(d.errors);
+  const ver::MaterialRecord& r = d.materials[0];
+  EXPECT_FALSE(r.options.levels.strength);
+  EXPECT_EQ(r.options.levels.heat, ver::HeatExchange::kEquilibrium);
+  EXPECT_EQ(r.options.levels.compaction, ver::Compaction::kEquilibrium);
+  EXPECT_EQ(r.options.fit, ver::YieldFitForm::kSelfConsistent);
+  EXPECT_EQ(r.options.levels.solver.tolerance, 1e-10);
+  EXPECT_EQ(r.options.levels.solver.max_iterations, 25);
+  EXPECT_EQ(r.option_line[static_cast<std::size_t>(ver::OptionKey::HEATX)], kRowLines + 1);
+  EXPECT_EQ(r.option_line[static_cast<std::size_t>(ver::OptionKey::NMAXIT)], kRowLines + 3);
+}
+
+TEST(VpDataOptions, BadValuesNameTheKeyAndTheAllowedValues) {
+  expect_one_error(parse(sand_row() + "  HEATX = 3\n"), kRowLines + 1, "HEATX",
+                   {"HEATX = 3", "0 kinetic", "2 instantaneous"});
+  expect_one_error(parse(sand_row() + "  STRENGTH = 0.5\n"), kRowLines + 1, "STRENGTH",
+                   {"1 on", "0 off"});
+  expect_one_error(parse(sand_row() + "  NTOL = 0\n"), kRowLines + 1, "NTOL", {"(0, 1e-3]"});
+  expect_one_error(parse(sand_row() + "  NMAXIT = 2.5\n"), kRowLines + 1, "NMAXIT",
+                   {"[1, 1000]"});
+  expect_one_error(parse(sand_row() + "  COMPACT = x\n"), kRowLines + 1, "COMPACT",
+                   {"not a number"});
+  expect_one_error(parse(sand_row() + "  YFIT = 1\n  YFIT = 0\n"), kRowLines + 2, "YFIT",
+                   {"twice", "line 29", "line 30"});
+}

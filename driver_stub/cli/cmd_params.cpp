@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "common/units.hpp"
@@ -15,7 +16,7 @@ namespace {
 
 struct ParamsOptions {
   std::string material;
-  std::string fit = "printed";
+  std::string fit;  // "" = the row's YFIT
 };
 
 constexpr double per_second(double model_rate) {
@@ -33,9 +34,22 @@ void write_fit(JsonWriter& json, std::string_view name, const RelaxationFit& fit
   json.end();
 }
 
+void write_levels(JsonWriter& json, const ModelLevels& l) {
+  static constexpr const char* kHeat[] = {"kinetic", "adiabatic", "equilibrium"};
+  static constexpr const char* kCompaction[] = {"kinetic", "equilibrium"};
+  json.begin("model_levels");
+  json.string("strength", l.strength ? "on" : "off");
+  json.string("heat_exchange", kHeat[static_cast<int>(l.heat)]);
+  json.string("compaction", kCompaction[static_cast<int>(l.compaction)]);
+  json.number("newton_tolerance", l.solver.tolerance);
+  json.integer("newton_max_iterations", l.solver.max_iterations);
+  json.end();
+}
+
 int run_params(const GlobalOptions& global, const ParamsOptions& options) {
-  const YieldFitForm form =
-      options.fit == "consistent" ? YieldFitForm::kSelfConsistent : YieldFitForm::kAsPrinted;
+  std::optional<YieldFitForm> form;
+  if (!options.fit.empty())
+    form = options.fit == "consistent" ? YieldFitForm::kSelfConsistent : YieldFitForm::kAsPrinted;
   const LoadedMaterial loaded = load(global, options.material, form);
   const Material& m = loaded.material;
 
@@ -70,6 +84,7 @@ int run_params(const GlobalOptions& global, const ParamsOptions& options) {
   json.string("fit_form",
               m.dc.fit_form == YieldFitForm::kSelfConsistent ? "consistent" : "printed");
   json.end();
+  write_levels(json, m.options.levels);
   fmt::print("{}", json.finish());
   return kExitOk;
 }
@@ -85,9 +100,8 @@ Command add_params_command(CLI::App& app, const GlobalOptions& global) {
       ->required();
   sub->add_option("--fit", options->fit,
                   "Form of the eq. 17 relaxation-time fit: printed (as in the report) or "
-                  "consistent (eps = s/2G)")
-      ->check(CLI::IsMember({"printed", "consistent"}, CLI::ignore_case))
-      ->capture_default_str();
+                  "consistent (eps = s/2G); default: the row's YFIT (printed)")
+      ->check(CLI::IsMember({"printed", "consistent"}, CLI::ignore_case));
   return {sub, [&global, options] { return run_params(global, *options); }};
 }
 

@@ -39,7 +39,8 @@ fs::path resolve_vp_data(const GlobalOptions& global) {
       "no VP_data file found (tried {}); give one with --vp-data PATH or VER_VP_DATA", list));
 }
 
-LoadedMaterial load(const GlobalOptions& global, std::string_view name, YieldFitForm form) {
+LoadedMaterial load(const GlobalOptions& global, std::string_view name,
+                    std::optional<YieldFitForm> form) {
   const fs::path file = resolve_vp_data(global);
   MaterialResult result = load_material(file, name, form);
   if (!result.material) {

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -54,7 +55,7 @@ struct LoadedMaterial {
   Material material;
 };
 LoadedMaterial load(const GlobalOptions& global, std::string_view name,
-                    YieldFitForm form = YieldFitForm::kAsPrinted);
+                    std::optional<YieldFitForm> form = std::nullopt);
 
 /// Short machine-readable name of a status ("ok", "no_convergence", ...).
 std::string_view status_name(eos::EosStatus status);
