@@ -1,4 +1,5 @@
 // Tests of the VP_data reader (ep_module/vp_data.hpp, format in docs/vp_data.md).
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -25,6 +26,12 @@ constexpr const char* kFile = "test.vp";
 
 VpData parse(std::string_view text) {
   return ver::parse_vp_data(text, kFile);
+}
+
+/// "text" in double quotes, as the messages quote values. (Built with fmt: GCC 12 at -O3 gives a
+/// false -Wrestrict for a literal + std::string + literal chain here.)
+std::string quoted(std::string_view text) {
+  return fmt::format("\"{}\"", text);
 }
 
 std::string read_all(const std::string& path) {
@@ -350,7 +357,7 @@ TEST(VpDataErrors, NonNumericValue) {
                           "+", "-", "1.0d-3.5", "0.4=5", "1e+-3", "\xC2\xB5"}) {
     SCOPED_TRACE(bad);
     expect_one_error(parse(row("SAND", with(sand_pairs(), "RHO", bad))), line_of(Key::RHO), "RHO",
-                     {"\"" + std::string(bad) + "\"", "not a number", "(0, inf) g/cm3"});
+                     {quoted(bad), "not a number", "(0, inf) g/cm3"});
   }
 }
 
@@ -358,12 +365,12 @@ TEST(VpDataErrors, NonFiniteAndOverflowingValues) {
   for (const char* bad : {"nan", "NaN", "-nan", "inf", "-Inf", "+INFINITY", "nan(0x1)"}) {
     SCOPED_TRACE(bad);
     expect_one_error(parse(row("SAND", with(sand_pairs(), "BET", bad))), line_of(Key::BET), "BET",
-                     {"\"" + std::string(bad) + "\"", "not a finite number"});
+                     {quoted(bad), "not a finite number"});
   }
   for (const char* bad : {"1e999", "-1.0d400", "1e-400"}) {
     SCOPED_TRACE(bad);
     expect_one_error(parse(row("SAND", with(sand_pairs(), "BET", bad))), line_of(Key::BET), "BET",
-                     {"\"" + std::string(bad) + "\"", "out of the range of a double"});
+                     {quoted(bad), "out of the range of a double"});
   }
 }
 
@@ -774,8 +781,7 @@ TEST(VpDataOptions, BadValuesNameTheKeyAndTheAllowedValues) {
   expect_one_error(parse(sand_row() + "  STRENGTH = 0.5\n"), kRowLines + 1, "STRENGTH",
                    {"1 on", "0 off"});
   expect_one_error(parse(sand_row() + "  NTOL = 0\n"), kRowLines + 1, "NTOL", {"(0, 1e-3]"});
-  expect_one_error(parse(sand_row() + "  NMAXIT = 2.5\n"), kRowLines + 1, "NMAXIT",
-                   {"[1, 1000]"});
+  expect_one_error(parse(sand_row() + "  NMAXIT = 2.5\n"), kRowLines + 1, "NMAXIT", {"[1, 1000]"});
   expect_one_error(parse(sand_row() + "  COMPACT = x\n"), kRowLines + 1, "COMPACT",
                    {"not a number"});
   expect_one_error(parse(sand_row() + "  YFIT = 1\n  YFIT = 0\n"), kRowLines + 2, "YFIT",
