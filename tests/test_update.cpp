@@ -5,6 +5,7 @@
 #include <limits>
 #include <random>
 
+#include "common/units.hpp"
 #include "eos_module/phases.hpp"
 #include "ep_module/update.hpp"
 
@@ -262,6 +263,106 @@ TEST(Update, BadInputIsReportedAndChangesNothing) {
   isv = good;
   isv.rho_old = -1.0;
   expect_bad(in, isv);
+}
+
+}  // namespace
+}  // namespace ver
+
+namespace ver {
+namespace {
+
+/// Drives one cell through `steps` steps of uniaxial strain at `rate` (1/s, < 0 compresses),
+/// with S held at its start (the kernel alone; the material-point driver adds the energy).
+struct Drive {
+  int ok = 0, failed = 0;
+  CeIsv isv;
+};
+
+Drive drive(const UpdateConstants& k, const ModelLevels& levels, CeIsv isv, double rate_per_s,
+            double total_strain, int steps, double p) {
+  Drive d;
+  const double rate = units::convert(rate_per_s, units::kStrainRate, units::kSI, units::kModel);
+  const double dt = std::abs(total_strain / rate) / steps;
+  for (int i = 0; i < steps; ++i) {
+    CellInput in;
+    in.D = {rate, 0, 0, 0, 0, 0};
+    in.dt = dt;
+    in.rho_new = isv.rho_old * std::exp(-rate * dt);
+    in.p_old = p;
+    const CellResult r = update_cell(k, levels, in, isv);
+    if (r.status != UpdateStatus::kOk) {
+      ++d.failed;
+      break;
+    }
+    ++d.ok;
+    EXPECT_GT(isv.theta, 0.0);
+    EXPECT_LT(isv.theta, 1.0);
+    EXPECT_GE(r.entropy_production, 0.0);
+    for (double s : r.s) EXPECT_TRUE(std::isfinite(s));
+    EXPECT_TRUE(std::isfinite(r.usm) && r.usm > 0.0);
+    isv.rho_old = in.rho_new;
+  }
+  d.isv = isv;
+  return d;
+}
+
+TEST(UpdateExtremes, StrainRatesFromQuasiStaticToHypervelocity) {
+  const Material m = sand();
+  const UpdateConstants k = update_constants(m);
+  for (double rate : {1e-3, 1.0, 1e3, 1e5, 1e7, 1e9}) {
+    const Drive d = drive(k, ModelLevels{}, initial(m), -rate, 0.5, 200, 0.5);
+    EXPECT_EQ(d.failed, 0) << rate;
+    EXPECT_LT(d.isv.theta, m.dc.theta_init) << rate;  // it compacted
+  }
+}
+
+TEST(UpdateExtremes, StiffAndNearlyElasticRelaxation) {
+  // tau0 x 1e-9 lowers the flow stress only logarithmically (tau ~ exp(D0/s)); tau0 x 1e9 keeps
+  // the whole elastic strain. Both run the same path without failure.
+  const Material m = sand();
+  for (double rate : {1e3, 1e7}) {
+    double strain[3] = {0, 0, 0};
+    int i = 0;
+    for (double scale : {1e-9, 1.0, 1e9}) {
+      UpdateConstants k = update_constants(m);
+      k.strength.compression.tau0 *= scale;
+      k.strength.tension.tau0 *= scale;
+      const Drive d = drive(k, ModelLevels{}, initial(m), -rate, 0.2, 100, 0.5);
+      EXPECT_EQ(d.failed, 0) << scale << " " << rate;
+      strain[i++] = std::sqrt(eos::contract(d.isv.lambda, d.isv.lambda));
+    }
+    EXPECT_LT(strain[0], strain[1]) << rate;
+    EXPECT_LT(strain[1], strain[2]) << rate;
+    EXPECT_GT(strain[2], 0.1) << rate;  // ~ sqrt(2/3) of the 0.2 strain over rho ~ 0.5
+  }
+}
+
+TEST(UpdateExtremes, CompactionTowardsFullDensityAndExpansionTowardsVoid) {
+  const Material m = sand();
+  const UpdateConstants k = update_constants(m);
+  // Compression far above pc: theta0(p) -> 0, the pores close (given the 0.2 ms of a 1e3 1/s
+  // path; at 1e5 1/s the kinetic lags behind the compression).
+  // Strain 2: rho = 0.4 e^2 = 2.96 g/cm3, above rho0s, so the pores must close.
+  const Drive c = drive(k, ModelLevels{}, initial(m), -1e3, 2.0, 400, 50.0);
+  EXPECT_EQ(c.failed, 0);
+  EXPECT_LT(c.isv.theta, 0.05);
+  // A hot gas with the pores open: it pushes theta towards 1 and never past it.
+  CeIsv hot = initial(m);
+  hot.S_old = 2.0 * hot.c * k.eos.gas.cv * 8.0;
+  hot.chi = hot.S_old;
+  ModelLevels adiabatic;
+  adiabatic.heat = HeatExchange::kAdiabatic;
+  const Drive e = drive(k, adiabatic, hot, 1e5, 0.5, 200, 0.0);
+  EXPECT_EQ(e.failed, 0);
+  EXPECT_GT(e.isv.theta, m.dc.theta_init);
+}
+
+TEST(UpdateExtremes, TensionUsesTheTensileConstantsAndStaysFinite) {
+  const Material m = sand();
+  UpdateConstants k = update_constants(m);
+  k.strength.tension.D0 = 0.1 * k.strength.compression.D0;  // a weak tensile solid
+  const Drive d = drive(k, ModelLevels{}, initial(m), 1e4, 0.02, 100, -0.05);
+  EXPECT_EQ(d.failed, 0);
 }
 
 }  // namespace
