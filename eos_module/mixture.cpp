@@ -125,6 +125,47 @@ double cold_energy(const MixtureConstants& k, const PhaseSplit& ph, double c) {
   return c * cold_gas + (1.0 - c) * cold_solid;
 }
 
+Forces forces(const MixtureConstants& k, double rho, double S, const MixtureIsv& isv) {
+  Forces f;
+  f.status = check(rho, S, isv);
+  if (f.status != EosStatus::kOk) return f;
+  const PhaseSplit ph = split(rho, S, isv);
+  const GasConstants& g = k.gas;
+  const SolidConstants& s = k.solid;
+  f.T1 = gas_temperature(g, ph.rho1, ph.S1);
+  f.p1 = (g.gamma - 1.0) * g.cv * ph.rho1 * f.T1;  // eq. 14
+  const double ld = std::log(ph.rho2 / s.rho0);
+  const double da = std::exp(s.alpha * ld), dam1 = std::expm1(s.alpha * ld);
+  const double db = std::exp(s.beta * ld), dg = std::exp(s.gamma * ld);
+  const double r2 = ph.rho2 * ph.rho2;
+  const double C_r = s.a0 * s.a0 / (s.alpha * ph.rho2) * dam1 * da;
+  const double W = s.b0 * s.b0 * r2 * db * ph.q2;
+  const double Th = s.cv * s.T0 * dg * std::expm1(ph.S2 / s.cv);
+  f.T2 = s.T0 * dg * std::exp(ph.S2 / s.cv);
+  f.dp2_dT2 = s.gamma * ph.rho2 * s.cv;
+  f.p2 = r2 * C_r + (s.beta + 2.0) * W * ph.rho2 + s.gamma * ph.rho2 * Th + s.p0;  // eq. 11, 13
+  f.work = 2.0 * W * ph.rho2;  // 2 G2 rho2^2 q2 with G2 = rho2 b0^2 delta^beta
+  f.Pi0 = (f.p2 - f.p1 - f.work) / rho;
+  f.Psi = 0.5 * (f.T1 - f.T2);
+  if (!(f.T1 > 0.0 && f.T2 > 0.0 && std::isfinite(f.p1) && std::isfinite(f.p2) &&
+        std::isfinite(f.work)))
+    f.status = EosStatus::kOutOfRange;
+  return f;
+}
+
+Forces shift_chi(const MixtureConstants& k, const Forces& f, double rho, double c, double dchi) {
+  Forces out = f;
+  out.T1 = f.T1 * std::exp(0.5 * dchi / (c * k.gas.cv));
+  out.T2 = f.T2 * std::exp(-0.5 * dchi / ((1.0 - c) * k.solid.cv));
+  out.p1 = f.p1 * (out.T1 / f.T1);
+  out.p2 = f.p2 + f.dp2_dT2 * (out.T2 - f.T2);
+  out.Pi0 = (out.p2 - out.p1 - out.work) / rho;
+  out.Psi = 0.5 * (out.T1 - out.T2);
+  if (!(out.T1 > 0.0 && out.T2 > 0.0 && std::isfinite(out.p1) && std::isfinite(out.p2)))
+    out.status = EosStatus::kOutOfRange;
+  return out;
+}
+
 MixturePoint energy_form(const MixtureConstants& k, double rho, double e, const MixtureIsv& isv,
                          const SolverOptions& options) {
   MixturePoint out;

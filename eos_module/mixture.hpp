@@ -45,6 +45,24 @@ struct MixturePoint {
   double Psi = 0.0;   // (T1 - T2) / 2 (eq. 8), drives heat exchange
 };
 
+/// The thermodynamic forces of eq. 8 and the phase states behind them, without derivatives:
+/// what the kinetics of the constitutive update evaluate many times per cell.
+struct Forces {
+  EosStatus status = EosStatus::kOk;
+  double T1 = 0.0, T2 = 0.0;
+  double p1 = 0.0, p2 = 0.0;  // p2 with the shear-energy term
+  double work = 0.0;          // s2_ij rho2 e2_ij = 2 G2 rho2^2 q2
+  double dp2_dT2 = 0.0;       // gamma0 rho2 cvs: p2 is linear in T2 at fixed rho2
+  double Pi0 = 0.0;           // (p2 - p1 - work) / rho
+  double Psi = 0.0;           // (T1 - T2) / 2
+};
+
+Forces forces(const MixtureConstants& k, double rho, double S, const MixtureIsv& isv);
+
+/// The forces after chi moves by dchi at fixed rho, S and theta: T1 and T2 scale by
+/// exp(+dchi / (2 c cvg)) and exp(-dchi / (2 (1-c) cvs)) (eq. 6), p1 with T1, p2 linearly in T2.
+Forces shift_chi(const MixtureConstants& k, const Forces& f, double rho, double c, double dchi);
+
 /// e(rho, S) of the mixture with its derivatives at fixed extra variables (eq. 7).
 Potential mixture_potential(const MixtureConstants& k, double rho, double S, const MixtureIsv& isv);
 

@@ -49,8 +49,9 @@ inline RatioSolve solve_temperature_ratio(double r_n, double beta, double tolera
   double r = sign * bound;  // on the far side of the root from 0: monotone Newton
   for (int it = 1; it <= max_iterations; ++it) {
     out.iterations = it;
-    const double f = r + beta * std::sinh(r) - r_n;
-    const double step = f / (1.0 + beta * std::cosh(r));
+    const double ex = std::exp(r), inv = 1.0 / ex;  // sinh and cosh from one exponential
+    const double f = r + beta * 0.5 * (ex - inv) - r_n;
+    const double step = f / (1.0 + beta * 0.5 * (ex + inv));
     r -= step;
     if (r * sign < 0.0) r = 0.0;  // safeguard: the root never changes sign
     if (std::abs(step) <= tolerance) {

@@ -84,16 +84,21 @@ struct HeatStep {
   bool converged = true;
 };
 
-/// chi at n+1 for a trial theta, by the model level of the heat exchange.
-HeatStep heat_step(const Frame& f, double theta) {
-  HeatStep out;
-  if (f.levels.heat == HeatExchange::kAdiabatic) {
-    out.chi = f.chi_old;
-    return out;
+/// A trial theta: chi at n+1 by the heat-exchange level, and the forces there.
+struct Trial {
+  eos::Forces forces;
+  HeatStep heat;
+};
+
+Trial trial(const Frame& f, double theta) {
+  Trial t;
+  const eos::Forces at_old_chi = eos::forces(f.k.eos, f.rho, f.S, trial_isv(f, theta, f.chi_old));
+  t.heat.chi = f.chi_old;
+  if (f.levels.heat == HeatExchange::kAdiabatic || at_old_chi.status != eos::EosStatus::kOk) {
+    t.forces = at_old_chi;
+    return t;
   }
-  const eos::PhaseSplit ph = eos::split(f.rho, f.S, trial_isv(f, theta, f.chi_old));
-  const double r_n = std::log(eos::gas_temperature(f.k.eos.gas, ph.rho1, ph.S1) /
-                              eos::solid_temperature(f.k.eos.solid, ph.rho2, ph.S2));
+  const double r_n = std::log(at_old_chi.T1 / at_old_chi.T2);
   const double kappa = 0.5 / (f.c * f.k.eos.gas.cv) + 0.5 / ((1.0 - f.c) * f.k.eos.solid.cv);
   double r = 0.0;  // kEquilibrium: T1 = T2
   if (f.levels.heat == HeatExchange::kKinetic) {
@@ -101,27 +106,20 @@ HeatStep heat_step(const Frame& f, double theta) {
     const RatioSolve s = solve_temperature_ratio(r_n, beta, f.levels.solver.tolerance,
                                                  f.levels.solver.max_iterations);
     r = s.r;
-    out.iterations = s.iterations;
-    out.converged = s.converged;
+    t.heat.iterations = s.iterations;
+    t.heat.converged = s.converged;
   }
-  out.chi = f.chi_old + (r - r_n) / kappa;
-  return out;
-}
-
-struct Trial {
-  MixturePoint state;
-  HeatStep heat;
-};
-
-Trial trial(const Frame& f, double theta) {
-  Trial t;
-  t.heat = heat_step(f, theta);
-  t.state = eos::evaluate(f.k.eos, f.rho, f.S, trial_isv(f, theta, t.heat.chi));
+  t.heat.chi = f.chi_old + (r - r_n) / kappa;
+  t.forces = eos::shift_chi(f.k.eos, at_old_chi, f.rho, f.c, t.heat.chi - f.chi_old);
   return t;
 }
 
 bool usable(const MixturePoint& m) {
   return m.status == eos::EosStatus::kOk || m.status == eos::EosStatus::kImaginarySoundSpeed;
+}
+
+bool usable(const eos::Forces& f) {
+  return f.status == eos::EosStatus::kOk;
 }
 
 struct CompactionStep {
@@ -152,8 +150,8 @@ CompactionStep kinetic_compaction(const Frame& f, double theta0, bool& failed) {
   auto G = [&](double theta) {
     const Trial t = trial(f, theta);
     heat_its += t.heat.iterations;
-    if (!usable(t.state) || !t.heat.converged) failed = true;
-    return theta - f.theta_old + f.dt * t.state.Pi0 * psi0(f.k.compaction, theta, theta0);
+    if (!usable(t.forces) || !t.heat.converged) failed = true;
+    return theta - f.theta_old + f.dt * t.forces.Pi0 * psi0(f.k.compaction, theta, theta0);
   };
   CompactionStep out;
   out.theta = f.theta_old;
@@ -193,8 +191,8 @@ CompactionStep equilibrium_compaction(const Frame& f, double theta0, bool& faile
   auto Pi0 = [&](double theta) {
     const Trial t = trial(f, theta);
     heat_its += t.heat.iterations;
-    if (!usable(t.state) || !t.heat.converged) failed = true;
-    return t.state.Pi0 * f.rho / (std::abs(t.state.gas.p) + std::abs(t.state.solid.p));
+    if (!usable(t.forces) || !t.heat.converged) failed = true;
+    return t.forces.Pi0 * f.rho / (std::abs(t.forces.p1) + std::abs(t.forces.p2));
   };
   const double p_old = Pi0(f.theta_old);
   if (p_old == 0.0 || failed) return out;
@@ -252,9 +250,11 @@ CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, cons
                                 ? kinetic_compaction(f, theta0, failed)
                                 : equilibrium_compaction(f, theta0, failed);
   const Trial t = trial(f, cs.theta);
+  const MixturePoint m =
+      eos::evaluate(k.eos, in.rho_new, isv.S_old, trial_isv(f, cs.theta, t.heat.chi));
   out.compaction_iterations = cs.iterations;
   out.heat_iterations = cs.heat_iterations + t.heat.iterations;
-  if (failed || !usable(t.state)) {
+  if (failed || !usable(t.forces) || !usable(m)) {
     out.status = UpdateStatus::kEosFailure;
     return out;
   }
@@ -262,7 +262,6 @@ CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, cons
     out.status = UpdateStatus::kNoConvergence;
     return out;
   }
-  const MixturePoint& m = t.state;
   const double theta = cs.theta, chi = t.heat.chi, T = m.mix.T;
 
   // 3-4. Elastic trial and implicit return of the solid (VERSIG, VERRLX): da/dt = D'/rho - a/tau.

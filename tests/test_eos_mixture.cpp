@@ -124,6 +124,33 @@ TEST(MixtureEos, PotentialDerivativesMatchFiniteDifferences) {
   }
 }
 
+TEST(MixtureEos, LightForcesAgreeWithTheFullEvaluation) {
+  const auto k = sand();
+  for (const Case& cs : grid()) {
+    const Built b = build(k, cs);
+    const MixturePoint m = evaluate(k, b.rho, b.S, b.isv);
+    const Forces f = forces(k, b.rho, b.S, b.isv);
+    ASSERT_EQ(f.status, EosStatus::kOk);
+    const double pscale = std::abs(m.solid.p) + std::abs(m.gas.p) + 1e-12;
+    EXPECT_NEAR(f.p1, m.gas.p, 1e-13 * pscale);
+    EXPECT_NEAR(f.p2, m.solid.p, 1e-12 * pscale);
+    EXPECT_NEAR(f.T1 / m.gas.T, 1.0, 1e-14);
+    EXPECT_NEAR(f.T2 / m.solid.T, 1.0, 1e-14);
+    EXPECT_NEAR(f.Pi0, m.Pi0, 1e-12 * pscale / b.rho);
+    EXPECT_NEAR(f.Psi, m.Psi, 1e-14 * m.mix.T);
+    // chi shifted analytically equals the forces evaluated at the new chi
+    const double dchi = 0.3 * test::kC0 * k.gas.cv;
+    MixtureIsv moved = b.isv;
+    moved.chi += dchi;
+    const Forces direct = forces(k, b.rho, b.S, moved);
+    const Forces shifted = shift_chi(k, f, b.rho, b.isv.c, dchi);
+    // T1 = T0 exp(.. + (S + chi)/(2 c cvg)): rounding of S + chi is amplified by 1/(2 c cvg)
+    EXPECT_NEAR(shifted.T1 / direct.T1, 1.0, 1e-12);
+    EXPECT_NEAR(shifted.T2 / direct.T2, 1.0, 1e-13);
+    EXPECT_NEAR(shifted.Pi0, direct.Pi0, 1e-11 * pscale / b.rho);
+  }
+}
+
 TEST(MixtureEos, EnergyFormInvertsDirectEvaluation) {
   const auto k = sand();
   int worst = 0;
