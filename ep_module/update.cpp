@@ -86,7 +86,8 @@ struct HeatStep {
 
 /// A trial theta: chi at n+1 by the heat-exchange level, and the forces there.
 struct Trial {
-  eos::Forces forces;
+  eos::Forces forces;    // at the new chi
+  double Psi_old = 0.0;  // Psi at chi_n (same theta)
   HeatStep heat;
 };
 
@@ -94,6 +95,7 @@ Trial trial(const Frame& f, double theta) {
   Trial t;
   const eos::Forces at_old_chi = eos::forces(f.k.eos, f.rho, f.S, trial_isv(f, theta, f.chi_old));
   t.heat.chi = f.chi_old;
+  t.Psi_old = at_old_chi.Psi;
   if (f.levels.heat == HeatExchange::kAdiabatic || at_old_chi.status != eos::EosStatus::kOk) {
     t.forces = at_old_chi;
     return t;
@@ -124,6 +126,7 @@ bool usable(const eos::Forces& f) {
 
 struct CompactionStep {
   double theta = 0.0;
+  double Pi0_old = 0.0;  // Pi0 at theta_n (equilibrium level: for the dissipation)
   int iterations = 0;
   int heat_iterations = 0;
   bool converged = true;
@@ -195,6 +198,7 @@ CompactionStep equilibrium_compaction(const Frame& f, double theta0, bool& faile
     return t.forces.Pi0 * f.rho / (std::abs(t.forces.p1) + std::abs(t.forces.p2));
   };
   const double p_old = Pi0(f.theta_old);
+  out.Pi0_old = trial(f, f.theta_old).forces.Pi0;
   if (p_old == 0.0 || failed) return out;
   double a, b, fa, fb;
   if (p_old > 0.0) {  // compaction: Pi0 rises with theta, so search below
@@ -216,7 +220,9 @@ CompactionStep equilibrium_compaction(const Frame& f, double theta0, bool& faile
     for (int i = 0; i < 200 && fb < 0.0; ++i) fb = Pi0(b = 1.0 - 0.5 * (1.0 - b));
   }
   auto negated = [&](double theta) { return -Pi0(theta); };  // refine wants fa, fb of any sign
+  const double Pi0_old = out.Pi0_old;
   out = refine(f, negated, a, b, -fa, -fb);
+  out.Pi0_old = Pi0_old;
   out.heat_iterations = heat_its;
   return out;
 }
@@ -284,14 +290,12 @@ CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, cons
       return out;
     }
     const double scale = s_trial > 0.0 ? r.s / s_trial : 1.0;
-    Deviator5 relaxed{};
-    for (int i = 0; i < 5; ++i) {
-      a[i] = scale * a_trial[i];
-      relaxed[i] = a_trial[i] - a[i];
-    }
+    for (int i = 0; i < 5; ++i) a[i] = scale * a_trial[i];
     Deviator5 s2{};
     for (int i = 0; i < 5; ++i) s2[i] = to_stress * a[i];
-    dS_strength = (1.0 - theta) * eos::contract(s2, relaxed) / T;  // eq. 20, phi2 term
+    // eq. 20, phi2 term: (1-theta) s2 : (a* - a) = (1-theta) s (s* - s) / (2 G2 rho), written
+    // in this sign-definite form (s <= s*) rather than as a difference of nearly equal strains.
+    dS_strength = (1.0 - theta) * r.s * (s_trial - r.s) / (to_stress * T);
     Deviator5 s_mix{};
     for (int i = 0; i < 5; ++i) s_mix[i] = (1.0 - theta) * s2[i];  // eq. 7
     out.s = full(s_mix);
@@ -301,8 +305,14 @@ CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, cons
   }
 
   // Entropy production of the step (eq. 20): every part is >= 0 by construction.
-  out.dS_compaction = m.Pi0 * (f.theta_old - theta) / T;
-  out.dS_heat = m.Psi * (f.chi_old - chi) / T;
+  // Backward Euler: the forces of the solve itself, whose signs the increments carry. The
+  // instantaneous levels relax a force to zero within the step: the mean of its two ends.
+  const double Pi0_step =
+      levels.compaction == Compaction::kKinetic ? t.forces.Pi0 : 0.5 * (cs.Pi0_old + t.forces.Pi0);
+  const double Psi_step =
+      levels.heat == HeatExchange::kKinetic ? t.forces.Psi : 0.5 * (t.Psi_old + t.forces.Psi);
+  out.dS_compaction = Pi0_step * (f.theta_old - theta) / T;
+  out.dS_heat = Psi_step * (f.chi_old - chi) / T;
   out.dS_strength = dS_strength;
   out.entropy_production = out.dS_compaction + out.dS_heat + out.dS_strength;
 
