@@ -14,4 +14,8 @@ Command add_eos_command(CLI::App& app, const GlobalOptions& global);
 /// ver hugoniot MATERIAL --kind pte|solid ...: a shock Hugoniot as CSV.
 Command add_hugoniot_command(CLI::App& app, const GlobalOptions& global);
 
+/// ver point MATERIAL (--path FILE | --uniaxial-strain ... --rate R --to-density RHO ...): a
+/// homogeneous material point along a path, as CSV (docs/point.md).
+Command add_point_command(CLI::App& app, const GlobalOptions& global);
+
 }  // namespace ver::cli

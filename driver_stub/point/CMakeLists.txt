@@ -1,0 +1,8 @@
+# ver_point: the homogeneous material-point driver behind `ver point` (path definitions and
+# path-file parser, integrator with step doubling, CSV writer, summary). Linked by ver_cli and by
+# the tests/test_point*.cpp suites.
+file(GLOB point_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+add_library(ver_point STATIC ${point_sources})
+target_link_libraries(ver_point PUBLIC ver_static)
+ver_set_warnings(ver_point)
+ver_set_sanitizers(ver_point)
