@@ -5,6 +5,8 @@
 #include <string_view>
 #include <vector>
 
+#include "common/json_text.hpp"
+
 namespace ver::cli {
 
 class JsonWriter {
@@ -31,8 +33,5 @@ class JsonWriter {
   std::string out_;
   std::vector<bool> empty_;  // per open object: nothing written into it yet
 };
-
-/// `text` as a JSON string literal, quotes included.
-std::string json_quote(std::string_view text);
 
 }  // namespace ver::cli

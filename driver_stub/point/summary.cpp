@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "common/json_text.hpp"
 #include "common/units.hpp"
 
 namespace ver::point {
@@ -11,33 +12,11 @@ namespace ver::point {
 namespace {
 
 std::string quote(std::string_view text) {
-  std::string out = "\"";
-  for (const char ch : text) {
-    switch (ch) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(ch) < 0x20)
-          out += fmt::format("\\u{:04x}", static_cast<int>(static_cast<unsigned char>(ch)));
-        else
-          out += ch;
-    }
-  }
-  return out + "\"";
+  return json_quote(text);
 }
 
 std::string num(double v) {
-  return std::isfinite(v) ? fmt::format("{:.17g}", v) : std::string("null");
+  return json_number(v);
 }
 
 double seconds(double t) {
