@@ -26,7 +26,7 @@ find_package(fmt REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # ---- the library: one object set, built as shared (ver::ver) and static (ver::ver_static)
-set(VER_MODULES common eos_module ep_module isv)
+set(VER_MODULES common eos_module ep_module isv abi)
 set(VER_SOURCES "")
 set(VER_HEADERS "")
 foreach(module IN LISTS VER_MODULES)
@@ -92,6 +92,8 @@ foreach(header IN LISTS VER_HEADERS)
   install(FILES "${header}" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ver/${rel_dir})
 endforeach()
 install(FILES data/VP_data DESTINATION ${CMAKE_INSTALL_DATADIR}/ver)
+# The Fortran-ABI hooks: the C header and the Fortran module source (compiled by the host).
+install(FILES abi/ver_abi.h abi/ver_abi.f90 DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ver/abi)
 install(EXPORT verTargets NAMESPACE ver:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ver)
 configure_package_config_file(cmake/verConfig.cmake.in
   "${PROJECT_BINARY_DIR}/verConfig.cmake"

@@ -19,6 +19,11 @@ foreach(source IN LISTS test_sources)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# The ABI's threaded test uses std::thread; the Fortran test program (when gfortran exists).
+find_package(Threads REQUIRED)
+target_link_libraries(test_abi_threads PRIVATE Threads::Threads)
+add_subdirectory(fortran)
+
 # The installed package, consumed by a separate project (not under sanitizers: the consumer is
 # built with plain flags).
 if(NOT VER_SANITIZE)

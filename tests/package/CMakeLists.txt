@@ -1,8 +1,21 @@
 # A downstream project that consumes the installed package: find_package(ver) -> ver::ver.
 cmake_minimum_required(VERSION 3.25)
-project(ver_consumer LANGUAGES CXX)
+project(ver_consumer LANGUAGES C CXX)
 find_package(ver 0.1 REQUIRED)
 add_executable(consumer_shared consumer.cpp)
 target_link_libraries(consumer_shared PRIVATE ver::ver)
 add_executable(consumer_static consumer.cpp)
 target_link_libraries(consumer_static PRIVATE ver::ver_static)
+# A C host through the installed ABI header (shared library: it brings its C++ runtime).
+add_executable(consumer_abi_c consumer_abi.c)
+target_link_libraries(consumer_abi_c PRIVATE ver::ver)
+# A Fortran host compiling the installed ver_abi.f90 module, when a Fortran compiler exists.
+include(CheckLanguage)
+check_language(Fortran)
+if(CMAKE_Fortran_COMPILER)
+  enable_language(Fortran)
+  get_target_property(ver_includes ver::ver INTERFACE_INCLUDE_DIRECTORIES)
+  find_file(VER_ABI_F90 abi/ver_abi.f90 PATHS ${ver_includes} NO_DEFAULT_PATH REQUIRED)
+  add_executable(consumer_abi_fortran ${VER_ABI_F90} consumer_abi.f90)
+  target_link_libraries(consumer_abi_fortran PRIVATE ver::ver)
+endif()
