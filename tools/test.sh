@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds and runs every test: the release build (with the installed-package consumer test)
-# and the AddressSanitizer + UndefinedBehaviorSanitizer build. Installs missing Debian packages.
+# the AddressSanitizer + UndefinedBehaviorSanitizer build, and the threaded tests under
+# ThreadSanitizer. Installs missing Debian packages.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
@@ -11,4 +12,8 @@ for preset in release asan; do
   cmake --build --preset "${preset}" -j "${jobs}"
   ctest --preset "${preset}" -j "${jobs}"
 done
+echo "=== tsan: the threaded tests under ThreadSanitizer"
+cmake --preset tsan
+cmake --build --preset tsan -j "${jobs}"
+ctest --preset tsan
 echo "=== all tests passed"
