@@ -59,6 +59,7 @@ ver_set_sanitizers(ver_objects)
 add_library(ver::ver ALIAS ver)
 add_library(ver::ver_static ALIAS ver_static)
 add_subdirectory(driver_stub/point)  # ver_point: the material-point driver of `ver point`
+add_subdirectory(driver_stub/hydro)  # ver_hydro: the mock host hydrocode of `ver run`
 
 # ---- command-line tool
 if(VER_BUILD_CLI)
@@ -66,7 +67,7 @@ if(VER_BUILD_CLI)
   file(GLOB cli_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/driver_stub/cli/*.cpp")
   add_executable(ver_cli ${cli_sources})
   set_target_properties(ver_cli PROPERTIES OUTPUT_NAME ver)
-  target_link_libraries(ver_cli PRIVATE ver_static ver_point CLI11::CLI11)
+  target_link_libraries(ver_cli PRIVATE ver_static ver_point ver_hydro CLI11::CLI11)
   ver_set_warnings(ver_cli)
   ver_set_sanitizers(ver_cli)
   install(TARGETS ver_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

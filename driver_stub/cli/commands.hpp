@@ -18,4 +18,8 @@ Command add_hugoniot_command(CLI::App& app, const GlobalOptions& global);
 /// homogeneous material point along a path, as CSV (docs/point.md).
 Command add_point_command(CLI::App& app, const GlobalOptions& global);
 
+/// ver run DECK [--out DIR] [--resume DUMP] [--stop-cycle N]: the mock host hydrocode on a
+/// CTH-like deck (docs/host.md).
+Command add_run_command(CLI::App& app, const GlobalOptions& global);
+
 }  // namespace ver::cli

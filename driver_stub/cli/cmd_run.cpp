@@ -1,0 +1,113 @@
+// ver run DECK: the mock host hydrocode on a CTH-like deck (docs/host.md): profiles, tracer
+// histories, restart dumps and a JSON summary in --out DIR.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "driver_stub/cli/commands.hpp"
+#include "driver_stub/hydro/deck_error.hpp"
+#include "driver_stub/hydro/deck_parser.hpp"
+#include "driver_stub/hydro/progress.hpp"
+#include "driver_stub/hydro/restart.hpp"
+#include "driver_stub/hydro/run.hpp"
+
+namespace ver::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunCliOptions {
+  std::string deck;
+  std::string out;
+  std::string resume;
+  long stop_cycle = 0;
+  bool quiet = false;
+  bool no_bar = false;
+  std::string mode;
+  int cells = 0;
+};
+
+/// The VP_data file for the deck's VER materials: --vp-data, else the deck's `vpdata` line
+/// (relative to the deck's directory), else $VER_VP_DATA, else DECKDIR/../VP_data, else the
+/// tool's default search.
+std::string vp_file(const GlobalOptions& global, const hydro::Deck& deck) {
+  bool needed = false;
+  for (const auto& e : deck.eos) needed = needed || e.kind == hydro::EosKind::kVer;
+  if (!needed) return {};
+  if (!global.vp_data.empty()) return global.vp_data;
+  const fs::path dir = fs::path(deck.file).parent_path();
+  if (!deck.vpdata.empty()) {
+    const fs::path p(deck.vpdata);
+    return (p.is_absolute() ? p : dir / p).string();
+  }
+  if (const char* env = std::getenv("VER_VP_DATA"); env != nullptr && *env != '\0') return env;
+  std::error_code ec;
+  if (const fs::path beside = dir / ".." / "VP_data"; fs::is_regular_file(beside, ec))
+    return beside.string();
+  return resolve_vp_data(global).string();
+}
+
+int run_run(const GlobalOptions& global, const RunCliOptions& o) {
+  hydro::Hydro h;
+  try {
+    hydro::Deck deck = hydro::read_deck(o.deck);
+    std::optional<hydro::Mode> mode;
+    if (o.mode == "lagrangian") mode = hydro::Mode::kLagrangian;
+    if (o.mode == "eulerian") mode = hydro::Mode::kEulerian;
+    if (mode || o.cells > 0) hydro::override_deck(deck, mode, o.cells);
+    const std::string vp = vp_file(global, deck);
+    h = hydro::make_hydro(std::move(deck), vp);
+  } catch (const hydro::DeckError& e) {
+    throw InputError(e.what());
+  }
+  hydro::RunOptions options;
+  options.out_dir = o.out.empty() ? fs::path("out") / ("run_" + fs::path(o.deck).stem().string())
+                                  : fs::path(o.out);
+  options.resume = o.resume;
+  options.stop_cycle = o.stop_cycle;
+  options.log = o.quiet ? nullptr : stdout;
+  options.progress_bar = !o.quiet && !o.no_bar && hydro::stdout_is_terminal();
+  hydro::RunOutcome outcome;
+  try {
+    outcome = hydro::run_deck(h, options);
+  } catch (const hydro::DumpError& e) {
+    throw InputError(fmt::format("ver run: {}", e.what()));
+  } catch (const std::runtime_error& e) {
+    throw InputError(fmt::format("ver run: {}", e.what()));
+  }
+  if (outcome.failed) {
+    fmt::print(stderr, "ver run: {}\n", outcome.message);
+    return kExitFailed;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& app, const GlobalOptions& global) {
+  auto options = std::make_shared<RunCliOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "run", "run the mock host hydrocode on a CTH-like deck (docs/host.md; host units cgs, eV)");
+  sub->add_option("deck", options->deck, "the input deck")->required();
+  sub->add_option("--out", options->out,
+                  "output directory (default out/run_<deck name>): profile_NNNN.csv, "
+                  "tracer_NN.csv, restart_NNNNNNNN.dump, summary.json");
+  sub->add_option("--resume", options->resume, "continue from a restart dump of this deck");
+  sub->add_option("--stop-cycle", options->stop_cycle,
+                  "stop after this cycle and write a restart dump")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--mode", options->mode, "override the deck's mode")
+      ->check(CLI::IsMember({"lagrangian", "eulerian"}));
+  sub->add_option("--cells", options->cells, "override the deck's number of cells")
+      ->check(CLI::Range(1, 10'000'000));
+  sub->add_flag("--quiet", options->quiet, "no progress lines");
+  sub->add_flag("--no-bar", options->no_bar, "no progress bar even on a terminal");
+  return Command{sub, [&global, options] { return run_run(global, *options); }};
+}
+
+}  // namespace ver::cli

@@ -1,0 +1,79 @@
+#include "driver_stub/hydro/remap_momentum.hpp"
+
+#include <cmath>
+
+#include "driver_stub/hydro/van_leer.hpp"
+
+namespace ver::hydro {
+
+namespace {
+
+double cell_mass(const State& s, int j) {
+  double m = 0.0;
+  for (const auto& f : s.mats) m += f.mass[j];
+  return m;
+}
+
+}  // namespace
+
+void momentum_fluxes(Hydro& h) {
+  State& s = h.state;
+  const int n = s.cells;
+  std::vector<double>& P = h.node_momentum;
+  std::vector<double>& M = h.node_mass;  // Lagrangian node masses
+  for (int i = 0; i <= n; ++i) M[i] = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const double m = cell_mass(s, j);
+    M[j] += 0.5 * m;
+    M[j + 1] += 0.5 * m;
+  }
+  for (int i = 0; i <= n; ++i) P[i] = M[i] * s.u[i];
+  // through the cell centres
+  for (int j = 0; j < n; ++j) {
+    const double phi = 0.5 * (h.face_mass[j] + h.face_mass[j + 1]);
+    if (phi == 0.0) continue;
+    const int d = phi > 0.0 ? j : j + 1;  // upwind node
+    double u = s.u[d];
+    if (d > 0 && d < n && M[d - 1] > 0.0 && M[d] > 0.0 && M[d + 1] > 0.0) {
+      const double swept = std::abs(0.5 * (h.delta[j] + h.delta[j + 1]));
+      const double c = 0.5 * (s.x[j] + s.x[j + 1]);  // the centre of cell j
+      const double offset = phi > 0.0 ? (c - 0.5 * swept) - s.x[d] : (c + 0.5 * swept) - s.x[d];
+      const double slope = van_leer((s.u[d] - s.u[d - 1]) / (s.x[d] - s.x[d - 1]),
+                                    (s.u[d + 1] - s.u[d]) / (s.x[d + 1] - s.x[d]));
+      u += slope * offset;
+    }
+    P[j] -= phi * u;
+    P[j + 1] += phi * u;
+  }
+  // through the boundary faces: the inflow's velocity, or the boundary node's own
+  for (const bool left : {true, false}) {
+    const int i = left ? 0 : n;
+    const double phi = h.face_mass[i];
+    if (phi == 0.0) continue;
+    const bool inwards = left ? phi > 0.0 : phi < 0.0;
+    const BoundarySide& side = left ? h.left : h.right;
+    const double u = inwards && side.kind == BoundaryKind::kInflow ? side.u_ext : s.u[i];
+    P[i] += left ? phi * u : -phi * u;
+    const double ke = 0.5 * std::abs(phi) * u * u;
+    if (inwards) {
+      s.balance.energy_in += ke;
+    } else {
+      s.balance.energy_out += ke;
+    }
+  }
+}
+
+void finish_momentum(Hydro& h) {
+  State& s = h.state;
+  const int n = s.cells;
+  std::vector<double>& M = h.node_mass;
+  for (int i = 0; i <= n; ++i) M[i] = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const double m = cell_mass(s, j);
+    M[j] += 0.5 * m;
+    M[j + 1] += 0.5 * m;
+  }
+  for (int i = 0; i <= n; ++i) s.u[i] = M[i] > 0.0 ? h.node_momentum[i] / M[i] : 0.0;
+}
+
+}  // namespace ver::hydro

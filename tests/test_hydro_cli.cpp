@@ -1,0 +1,111 @@
+// `ver run` end to end: the outputs of a run (profiles, tracers, summary), exit codes, a deck
+// error naming file, line and keyword, --stop-cycle / --resume, --mode and --cells.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(VER_CLI_PATH) + " " + args + " 2>&1";
+  Result r{0, ""};
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return {-1, "popen failed"};
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path dir(const std::string& name) {
+  const fs::path d = fs::path(testing::TempDir()) / ("hydro_cli_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+const std::string kSod = VER_DATA_DIR "/decks/sod.in";
+
+TEST(HydroCli, RunWritesProfilesTracersAndSummary) {
+  const fs::path d = dir("sod");
+  const Result r = run("run " + kSod + " --out " + d.string() + " --cells 100");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("cycle"), std::string::npos);  // progress lines
+  EXPECT_NE(r.out.find("limit cell"), std::string::npos);
+  EXPECT_NE(r.out.find("completed"), std::string::npos);
+  EXPECT_TRUE(fs::exists(d / "profile_0000.csv"));
+  EXPECT_TRUE(fs::exists(d / "profile_0001.csv"));  // t = 0 and tstop
+  const std::string profile = slurp(d / "profile_0001.csv");
+  EXPECT_NE(profile.find("x,vf_air,rho,p,T,u,sigma_xx,q,e"), std::string::npos);
+  const std::string summary = slurp(d / "summary.json");
+  for (const char* key : {"\"cycles\"", "\"wall_time_s\"", "\"mass_g_per_cm2\"",
+                          "\"energy_erg_per_cm2\"", "\"relative_error\"", "\"completed\""})
+    EXPECT_NE(summary.find(key), std::string::npos) << key;
+}
+
+TEST(HydroCli, SandDeckThroughTheHooks) {
+  const fs::path d = dir("sand");
+  const Result r =
+      run("run " VER_DATA_DIR "/decks/plate_9kms.in --out " + d.string() + " --cells 100 --quiet");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string profile = slurp(d / "profile_0005.csv");
+  for (const char* col : {"vf_copper", "vf_sand", "TET_sand", "XI_sand", "sxx_sand", "EQPS_copper"})
+    EXPECT_NE(profile.find(col), std::string::npos) << col;
+  EXPECT_TRUE(fs::exists(d / "tracer_01.csv"));
+  const std::string summary = slurp(d / "summary.json");
+  EXPECT_NE(summary.find("\"theta\""), std::string::npos);
+  EXPECT_EQ(summary.find("null"), std::string::npos);  // no NaN anywhere in the summary
+}
+
+TEST(HydroCli, DeckErrorNamesFileLineKeyword) {
+  const fs::path d = dir("bad");
+  fs::create_directories(d);
+  std::ofstream(d / "bad.in") << "control\n  tstop = 1\n  cfl = 2\nendcontrol\n";
+  const Result r = run("run " + (d / "bad.in").string() + " --out " + d.string());
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("bad.in:3: keyword 'cfl': 2 is outside the allowed range (0, 0.9]"),
+            std::string::npos)
+      << r.out;
+  const Result missing = run("run " + (d / "none.in").string());
+  EXPECT_EQ(missing.code, 1);
+  EXPECT_NE(missing.out.find("cannot open the deck file"), std::string::npos);
+  const Result mode = run("run " + kSod + " --mode ale");
+  EXPECT_EQ(mode.code, 2) << mode.out;
+}
+
+TEST(HydroCli, StopAndResume) {
+  const fs::path d = dir("resume");
+  const Result a = run("run " + kSod + " --out " + d.string() + " --cells 50 --stop-cycle 20");
+  ASSERT_EQ(a.code, 0) << a.out;
+  ASSERT_TRUE(fs::exists(d / "restart_00000020.dump"));
+  const Result b = run("run " + kSod + " --out " + d.string() + " --cells 50 --resume " +
+                       (d / "restart_00000020.dump").string());
+  ASSERT_EQ(b.code, 0) << b.out;
+  EXPECT_NE(b.out.find("resumed at cycle 20"), std::string::npos);
+  // a dump of another variant of the deck is refused
+  const Result c = run("run " + kSod + " --out " + d.string() + " --cells 60 --resume " +
+                       (d / "restart_00000020.dump").string());
+  EXPECT_EQ(c.code, 1);
+  EXPECT_NE(c.out.find("written for another deck"), std::string::npos) << c.out;
+}
+
+}  // namespace

@@ -1,0 +1,184 @@
+// Restart dumps: a run stopped at a cycle and resumed from its dump ends bit for bit like the
+// uninterrupted run (profiles, tracer histories, summary, every state array); corrupted,
+// truncated and foreign dumps are rejected.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "driver_stub/hydro/restart.hpp"
+#include "driver_stub/hydro/run.hpp"
+#include "tests/test_hydro_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string sand_deck(const std::string& mode, int cells = 80) {
+  return fmt::format(R"(
+control
+  tstop = 2e-6  cfl = 0.5  mode = {}  edit = 0.5e-6
+endcontrol
+mesh
+  x0 = 0.0  x1 = 1.6  cells = {}
+endmesh
+eos
+  mat1 mgrun copper
+  mat2 ve pmma R0=0.4 T0=0.00121107266 CV=2.65
+endeos
+epdata
+  matep 1 sg copper
+  matep 2 VER SAND RHO = 0.4
+endepdata
+diatom
+  package flyer
+    material 1  x 0.0 0.6  density 8.93  velocity 3.0e5
+  endpackage
+  package sand
+    material 2  x 0.6 1.6  density 0.4
+  endpackage
+enddiatom
+boundary
+  left inflow material 1 density 8.93 velocity 3.0e5
+  right free
+endboundary
+tracer
+  add 0.7  add 0.9
+  interval 1e-7
+endtracer
+)",
+                     mode, cells);
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// The summary without the lines that depend on the wall clock.
+std::string summary_without_clock(const fs::path& p) {
+  std::istringstream in(slurp(p));
+  std::string line, out;
+  while (std::getline(in, line))
+    if (line.find("wall_time_s") == std::string::npos &&
+        line.find("cycles_per_second") == std::string::npos)
+      out += line + "\n";
+  return out;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::path(testing::TempDir()) / ("hydro_restart_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+class Restart : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Restart, ResumedRunIsBitForBitTheUninterruptedOne) {
+  const std::string deck = sand_deck(GetParam());
+  const fs::path a = fresh_dir(std::string(GetParam()) + "_a");
+  const fs::path b = fresh_dir(std::string(GetParam()) + "_b");
+  ver::hydro::Hydro h1 = ver::test::make(deck);
+  ver::hydro::RunOptions o;
+  o.log = nullptr;
+  o.out_dir = a;
+  ASSERT_TRUE(ver::hydro::run_deck(h1, o).completed);
+  const long total = h1.state.cycle;
+  ASSERT_GT(total, 20);
+
+  ver::hydro::Hydro h2 = ver::test::make(deck);
+  o.out_dir = b;
+  o.stop_cycle = total / 2 + 3;  // between two edits, tracer records in flight
+  const ver::hydro::RunOutcome stopped = ver::hydro::run_deck(h2, o);
+  EXPECT_FALSE(stopped.completed);
+  const fs::path dump = b / fmt::format("restart_{:08d}.dump", o.stop_cycle);
+  ASSERT_TRUE(fs::exists(dump));
+
+  ver::hydro::Hydro h3 = ver::test::make(deck);
+  o.stop_cycle = 0;
+  o.resume = dump;
+  ASSERT_TRUE(ver::hydro::run_deck(h3, o).completed);
+
+  EXPECT_EQ(h3.state.cycle, total);
+  EXPECT_EQ(h3.state.t, h1.state.t);
+  EXPECT_TRUE(same_bits(h3.state.x, h1.state.x));
+  EXPECT_TRUE(same_bits(h3.state.u, h1.state.u));
+  EXPECT_TRUE(same_bits(h3.state.q, h1.state.q));
+  for (std::size_t k = 0; k < h1.state.mats.size(); ++k) {
+    const auto &f1 = h1.state.mats[k], &f3 = h3.state.mats[k];
+    for (const auto& [x1, x3] : {std::pair{&f1.vol, &f3.vol},
+                                 {&f1.mass, &f3.mass},
+                                 {&f1.e, &f3.e},
+                                 {&f1.p, &f3.p},
+                                 {&f1.s, &f3.s},
+                                 {&f1.xv, &f3.xv}})
+      EXPECT_TRUE(same_bits(*x1, *x3)) << k;
+  }
+  int profiles = 0;
+  for (const auto& entry : fs::directory_iterator(a)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("profile_", 0) == 0 || name.rfind("tracer_", 0) == 0) {
+      EXPECT_EQ(slurp(entry.path()), slurp(b / name)) << name;
+      ++profiles;
+    }
+  }
+  EXPECT_EQ(profiles, 5 + 2);  // t = 0, 0.5, 1, 1.5, 2 us and two tracers
+  EXPECT_EQ(summary_without_clock(a / "summary.json"), summary_without_clock(b / "summary.json"));
+}
+
+INSTANTIATE_TEST_SUITE_P(BothModes, Restart, ::testing::Values("lagrangian", "eulerian"));
+
+std::string read_error(const std::string& deck, const fs::path& dump) {
+  ver::hydro::Hydro h = ver::test::make(deck);
+  ver::hydro::RunBook book;
+  try {
+    ver::hydro::read_dump(h, book, dump);
+  } catch (const ver::hydro::DumpError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Restart, DamagedOrForeignDumpsAreRejected) {
+  const std::string deck = sand_deck("eulerian", 40);
+  const fs::path d = fresh_dir("damaged");
+  ver::hydro::Hydro h = ver::test::make(deck);
+  ver::hydro::RunOptions o;
+  o.log = nullptr;
+  o.out_dir = d;
+  o.stop_cycle = 10;
+  ver::hydro::run_deck(h, o);
+  const fs::path dump = d / "restart_00000010.dump";
+  ASSERT_TRUE(fs::exists(dump));
+  EXPECT_EQ(read_error(deck, dump), "");
+  const std::string good = slurp(dump);
+
+  const auto write = [&](const std::string& bytes) {
+    const fs::path p = d / "bad.dump";
+    std::ofstream(p, std::ios::binary) << bytes;
+    return p;
+  };
+  std::string flipped = good;
+  flipped[good.size() / 2] = static_cast<char>(flipped[good.size() / 2] ^ 0x10);
+  EXPECT_NE(read_error(deck, write(flipped)).find("checksum mismatch"), std::string::npos);
+  EXPECT_NE(read_error(deck, write(good.substr(0, good.size() / 3))).find("checksum"),
+            std::string::npos);
+  EXPECT_NE(read_error(deck, write(good.substr(0, 10))).find("not a ver hydro restart dump"),
+            std::string::npos);
+  EXPECT_NE(read_error(deck, write("garbage")).find("not a ver hydro restart dump"),
+            std::string::npos);
+  EXPECT_NE(read_error(sand_deck("eulerian", 41), dump).find("written for another deck"),
+            std::string::npos);
+  EXPECT_NE(read_error(deck, d / "missing.dump").find("cannot open"), std::string::npos);
+}
+
+}  // namespace

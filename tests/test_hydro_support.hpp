@@ -1,0 +1,112 @@
+// Shared pieces of the mock host's tests: decks from text, runs to a time, the exact Riemann
+// solution of an ideal gas (Toro, ch. 4), L1 norms over a profile.
+#pragma once
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "driver_stub/hydro/advance.hpp"
+#include "driver_stub/hydro/deck_parser.hpp"
+#include "driver_stub/hydro/hydro.hpp"
+
+namespace ver::test {
+
+inline const std::string kVpFile = VER_DATA_DIR "/VP_data";
+inline const std::string kDeckDir = VER_DATA_DIR "/decks";
+
+inline hydro::Hydro make(const std::string& text, const std::string& name = "test.in") {
+  return hydro::make_hydro(hydro::parse_deck(text, name), kVpFile);
+}
+
+inline void run_to(hydro::Hydro& h, double t) {
+  hydro::State snapshot;
+  hydro::advance(h, t, snapshot);
+}
+
+/// Cell centres and mixture densities of the current state.
+inline std::vector<double> centres(const hydro::Hydro& h) {
+  std::vector<double> c;
+  for (int j = 0; j < h.state.cells; ++j) c.push_back(0.5 * (h.state.x[j] + h.state.x[j + 1]));
+  return c;
+}
+inline std::vector<double> densities(const hydro::Hydro& h) {
+  std::vector<double> r(static_cast<std::size_t>(h.state.cells), 0.0);
+  for (int j = 0; j < h.state.cells; ++j) {
+    double m = 0.0;
+    for (const auto& f : h.state.mats)
+      if (f.present(j)) m += f.mass[j];
+    r[j] = m / (h.state.x[j + 1] - h.state.x[j]);
+  }
+  return r;
+}
+
+/// Exact solution of the ideal-gas Riemann problem.
+class ExactRiemann {
+ public:
+  ExactRiemann(double g, double rl, double ul, double pl, double rr, double ur, double pr)
+      : g_(g), rl_(rl), ul_(ul), pl_(pl), rr_(rr), ur_(ur), pr_(pr) {
+    cl_ = std::sqrt(g * pl / rl);
+    cr_ = std::sqrt(g * pr / rr);
+    double p = 0.5 * (pl + pr);
+    for (int it = 0; it < 100; ++it) {
+      double fl, dl, fr, dr;
+      f(p, rl, pl, cl_, fl, dl);
+      f(p, rr, pr, cr_, fr, dr);
+      const double dp = (fl + fr + ur - ul) / (dl + dr);
+      p = std::max(p - dp, 1e-12 * p);
+      if (std::abs(dp) < 1e-14 * p) break;
+    }
+    ps_ = p;
+    double fl, dl, fr, dr;
+    f(p, rl, pl, cl_, fl, dl);
+    f(p, rr, pr, cr_, fr, dr);
+    us_ = 0.5 * (ul + ur + fr - fl);
+  }
+  double pstar() const { return ps_; }
+  double ustar() const { return us_; }
+  /// Density at similarity coordinate s = (x - x0) / t.
+  double density(double s) const {
+    const double g = g_;
+    if (s <= us_) {  // left of the contact
+      if (ps_ > pl_) {
+        const double rs =
+            rl_ * ((ps_ / pl_ + (g - 1) / (g + 1)) / ((g - 1) / (g + 1) * ps_ / pl_ + 1));
+        const double sl = ul_ - cl_ * std::sqrt((g + 1) / (2 * g) * ps_ / pl_ + (g - 1) / (2 * g));
+        return s < sl ? rl_ : rs;
+      }
+      const double cs = cl_ * std::pow(ps_ / pl_, (g - 1) / (2 * g));
+      const double head = ul_ - cl_, tail = us_ - cs;
+      if (s < head) return rl_;
+      if (s > tail) return rl_ * std::pow(ps_ / pl_, 1 / g);
+      return rl_ * std::pow(2 / (g + 1) + (g - 1) / ((g + 1) * cl_) * (ul_ - s), 2 / (g - 1));
+    }
+    if (ps_ > pr_) {
+      const double rs =
+          rr_ * ((ps_ / pr_ + (g - 1) / (g + 1)) / ((g - 1) / (g + 1) * ps_ / pr_ + 1));
+      const double sr = ur_ + cr_ * std::sqrt((g + 1) / (2 * g) * ps_ / pr_ + (g - 1) / (2 * g));
+      return s > sr ? rr_ : rs;
+    }
+    const double cs = cr_ * std::pow(ps_ / pr_, (g - 1) / (2 * g));
+    const double head = ur_ + cr_, tail = us_ + cs;
+    if (s > head) return rr_;
+    if (s < tail) return rr_ * std::pow(ps_ / pr_, 1 / g);
+    return rr_ * std::pow(2 / (g + 1) - (g - 1) / ((g + 1) * cr_) * (ur_ - s), 2 / (g - 1));
+  }
+
+ private:
+  void f(double p, double r, double pk, double ck, double& fv, double& dv) const {
+    const double g = g_;
+    if (p > pk) {
+      const double a = 2 / ((g + 1) * r), b = (g - 1) / (g + 1) * pk;
+      fv = (p - pk) * std::sqrt(a / (p + b));
+      dv = std::sqrt(a / (b + p)) * (1 - (p - pk) / (2 * (b + p)));
+    } else {
+      fv = 2 * ck / (g - 1) * (std::pow(p / pk, (g - 1) / (2 * g)) - 1);
+      dv = 1 / (r * ck) * std::pow(p / pk, -(g + 1) / (2 * g));
+    }
+  }
+  double g_, rl_, ul_, pl_, rr_, ur_, pr_, cl_ = 0, cr_ = 0, ps_ = 0, us_ = 0;
+};
+
+}  // namespace ver::test
