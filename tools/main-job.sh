@@ -2,7 +2,8 @@
 # The main job on the shipped data:
 #  1. the PTE Hugoniot of the report's sand (VP_data row SAND) and the Hugoniot of its solid, as
 #     CSV and a PNG plot, plus the derived constants as JSON;
-#  2. the report's plate-impact series (5.2 / 5.3): a copper flyer on 0.4 g/cm3 sand at 0.5, 1,
+#  2. stress-density curves of the material point under uniaxial strain at 1e3, 1e5, 1e7 1/s;
+#  3. the report's plate-impact series (5.2 / 5.3): a copper flyer on 0.4 g/cm3 sand at 0.5, 1,
 #     3, 5, 7 and 9 km/s through the mock host hydrocode (`ver run`, docs/host.md), Eulerian with
 #     the inflow left boundary (data/decks/plate_*kms.in), the free-surface control at 1 km/s,
 #     and the same six set-ups on a Lagrangian mesh; density and pressure profiles (report
@@ -27,6 +28,14 @@ ver=build/release/ver
   "${out}/hugoniot_solid_SAND.csv" "${out}/hugoniot_SAND.png"
 echo "main job: wrote ${out}/params_SAND.json, ${out}/hugoniot_pte_SAND.csv," \
   "${out}/hugoniot_solid_SAND.csv and ${out}/hugoniot_SAND.png"
+
+# Stress-density curves of the material point under uniaxial strain (report eq. 19-21).
+for rate in 1e3 1e5 1e7; do
+  "${ver}" --vp-data data/VP_data point SAND --uniaxial-strain --rate "${rate}" --to-density 2.0 \
+    -q > "${out}/point_${rate}.csv"
+done
+/usr/bin/python3 tools/plot_point.py "${out}/point_SAND.png" "${out}"/point_1e*.csv
+echo "main job: wrote ${out}/point_SAND.png (uniaxial strain at 1e3, 1e5, 1e7 1/s)"
 
 # The plate-impact series: one `ver run` per line of the list, `jobs` at a time.
 series="${out}/plate_series"
