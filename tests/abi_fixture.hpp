@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "abi/ver_abi.h"
+#include "ep_module/material.hpp"
 
 namespace ver::test {
 
@@ -155,5 +156,19 @@ inline void fill_eos_states(const HostMaterial& m, EosBlockData& b) {
     b.x[i] = 0.05 * f * kKms2;  // e = 0 .. 0.05 (km/s)^2
   }
 }
+
+/// The report's sand loaded through the hooks (host side, m_) and through the C++ core (core_).
+class SandDeckAndCore : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    register_messages();
+    ASSERT_EQ(load_deck(m_), VER_OK) << MessageLog::get().joined();
+    auto r = ver::load_material(kVpData, "SAND");
+    ASSERT_TRUE(r.material);
+    core_ = *r.material;
+  }
+  HostMaterial m_;
+  ver::Material core_;
+};
 
 }  // namespace ver::test

@@ -67,18 +67,7 @@ DrvData compression_block(const HostMaterial& m, int n, int nx) {
   return b;
 }
 
-class AbiDrv : public ::testing::Test {
- protected:
-  void SetUp() override {
-    ver::test::register_messages();
-    ASSERT_EQ(ver::test::load_deck(m_), VER_OK) << ver::test::MessageLog::get().joined();
-    auto r = ver::load_material(ver::test::kVpData, "SAND");
-    ASSERT_TRUE(r.material);
-    core_ = *r.material;
-  }
-  HostMaterial m_;
-  ver::Material core_;
-};
+class AbiDrv : public ver::test::SandDeckAndCore {};
 
 TEST_F(AbiDrv, EqualsUpdateCellBitForBit) {
   DrvData b = compression_block(m_, 33, 16);  // NX = 16 > 15: a spare host row

@@ -24,18 +24,7 @@ double rel(double a, double b) {
   return s == 0.0 ? 0.0 : std::abs(a - b) / s;
 }
 
-class AbiEos : public ::testing::Test {
- protected:
-  void SetUp() override {
-    ver::test::register_messages();
-    ASSERT_EQ(ver::test::load_deck(m_), VER_OK) << ver::test::MessageLog::get().joined();
-    auto r = ver::load_material(ver::test::kVpData, "SAND");
-    ASSERT_TRUE(r.material);
-    core_ = *r.material;
-  }
-  HostMaterial m_;
-  ver::Material core_;
-};
+class AbiEos : public ver::test::SandDeckAndCore {};
 
 TEST_F(AbiEos, ReferenceStateInHostUnits) {
   EosBlockData b(1);
