@@ -55,7 +55,8 @@ bool valid(const CellInput& in, const CeIsv& isv) {
 }
 
 /// The thermodynamic frame of the step: rho at n+1, S at n, the solid's elastic specific strain
-/// a = e_ij - theta lambda_ij (rho2 e2_ij = rho a) at n; theta and chi are the unknowns.
+/// a = e_ij - theta lambda_ij (rho2 e2_ij = rho a) predicted at n+1; theta and chi are the
+/// unknowns.
 struct Frame {
   const UpdateConstants& k;
   const ModelLevels& levels;
@@ -237,6 +238,31 @@ Sym6 full(const Deviator5& s) {
   return {s[0], s[1], -(s[0] + s[1]), s[2], s[3], s[4]};
 }
 
+/// The solid's strain after the implicit return (eq. 15) from the elastic trial a*, with shear
+/// modulus G2 at the density rho (s2 = 2 G2 rho a, eq. 13).
+struct Returned {
+  Deviator5 a{};
+  double s = 0.0, s_trial = 0.0, to_stress = 0.0;
+  int iterations = 0;
+  bool converged = true;
+};
+
+Returned returned_strain(const UpdateConstants& k, const ModelLevels& levels, const CellInput& in,
+                         double G2, const Deviator5& a_trial) {
+  Returned out;
+  out.to_stress = 2.0 * G2 * in.rho_new;
+  out.s_trial = out.to_stress * std::sqrt(eos::contract(a_trial, a_trial));
+  const RelaxationFit& fit = in.p_old < 0.0 ? k.strength.tension : k.strength.compression;
+  const ReturnSolve r = stress_return(fit, k.strength.N0, k.strength.M, G2, out.s_trial, in.dt,
+                                      levels.solver.tolerance, levels.solver.max_iterations);
+  out.s = r.s;
+  out.iterations = r.iterations;
+  out.converged = r.converged;
+  const double scale = out.s_trial > 0.0 ? r.s / out.s_trial : 1.0;
+  for (int i = 0; i < 5; ++i) out.a[i] = scale * a_trial[i];
+  return out;
+}
+
 }  // namespace
 
 CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, const CellInput& in,
@@ -248,6 +274,29 @@ CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, cons
   }
   Frame f{k, levels, in.rho_new, isv.S_old, in.dt, isv.theta, isv.chi, {}, isv.c};
   for (int i = 0; i < 5; ++i) f.a[i] = isv.e[i] - isv.theta * isv.lambda[i];  // rho2 e2 = rho a
+
+  // 0. The solid's elastic trial strain, a* = a_n + dt D'/rho_{n+1/2}, and its return with G2 at
+  // (rho_{n+1}, theta_n): the frame's strain at n+1. Pi0 carries the strain-energy term
+  // s2 : rho2 e2 / rho (eq. 8), which nearly cancels p2 - p1 on an elastic path; evaluated at
+  // the strain of n with the density of n+1 (a state off the path) it is off by O(dt) and the
+  // backward-Euler theta then moves against the force the energy sees: entropy falls.
+  Deviator5 a_trial = f.a;
+  int predictor_iterations = 0;
+  if (levels.strength) {
+    const double rho_half = 0.5 * (isv.rho_old + in.rho_new);
+    const Deviator5 Dd = deviatoric(in.D);
+    for (int i = 0; i < 5; ++i) a_trial[i] = f.a[i] + in.dt * Dd[i] / rho_half;
+    const double rho2 = in.rho_new * (1.0 - isv.c) / (1.0 - isv.theta);
+    const Returned predicted =
+        returned_strain(k, levels, in, eos::solid_shear_modulus(k.eos.solid, rho2), a_trial);
+    if (!predicted.converged) {
+      out.status = UpdateStatus::kNoConvergence;
+      out.strength_iterations = predicted.iterations;
+      return out;
+    }
+    predictor_iterations = predicted.iterations;
+    f.a = predicted.a;
+  }
 
   // 1-2. theta and chi at n+1 (VEREXD), each by its model level.
   const double theta0 = theta0_of_pressure(k.compaction, in.p_old);
@@ -270,32 +319,24 @@ CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, cons
   }
   const double theta = cs.theta, chi = t.heat.chi, T = m.mix.T;
 
-  // 3-4. Elastic trial and implicit return of the solid (VERSIG, VERRLX): da/dt = D'/rho - a/tau.
+  // 3-4. Implicit return of the solid from a* with G2 at n+1 (VERSIG, VERRLX):
+  // da/dt = D'/rho - a/tau.
   Deviator5 a{};
   double dS_strength = 0.0;
   if (levels.strength) {
-    const double rho_half = 0.5 * (isv.rho_old + in.rho_new);
-    const Deviator5 Dd = deviatoric(in.D);
-    Deviator5 a_trial;
-    for (int i = 0; i < 5; ++i) a_trial[i] = f.a[i] + in.dt * Dd[i] / rho_half;
     const double G2 = m.G2;
-    const double to_stress = 2.0 * G2 * in.rho_new;  // s2 = 2 G2 rho2 e2 = 2 G2 rho a (eq. 13)
-    const double s_trial = to_stress * std::sqrt(eos::contract(a_trial, a_trial));
-    const RelaxationFit& fit = in.p_old < 0.0 ? k.strength.tension : k.strength.compression;
-    const ReturnSolve r = stress_return(fit, k.strength.N0, k.strength.M, G2, s_trial, in.dt,
-                                        levels.solver.tolerance, levels.solver.max_iterations);
-    out.strength_iterations = r.iterations;
+    const Returned r = returned_strain(k, levels, in, G2, a_trial);
+    out.strength_iterations = predictor_iterations + r.iterations;
     if (!r.converged) {
       out.status = UpdateStatus::kNoConvergence;
       return out;
     }
-    const double scale = s_trial > 0.0 ? r.s / s_trial : 1.0;
-    for (int i = 0; i < 5; ++i) a[i] = scale * a_trial[i];
+    a = r.a;
     Deviator5 s2{};
-    for (int i = 0; i < 5; ++i) s2[i] = to_stress * a[i];
+    for (int i = 0; i < 5; ++i) s2[i] = r.to_stress * a[i];  // s2 = 2 G2 rho2 e2 = 2 G2 rho a
     // eq. 20, phi2 term: (1-theta) s2 : (a* - a) = (1-theta) s (s* - s) / (2 G2 rho), written
     // in this sign-definite form (s <= s*) rather than as a difference of nearly equal strains.
-    dS_strength = (1.0 - theta) * r.s * (s_trial - r.s) / (to_stress * T);
+    dS_strength = (1.0 - theta) * r.s * (r.s_trial - r.s) / (r.to_stress * T);
     Deviator5 s_mix{};
     for (int i = 0; i < 5; ++i) s_mix[i] = (1.0 - theta) * s2[i];  // eq. 7
     out.s = full(s_mix);

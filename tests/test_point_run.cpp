@@ -153,6 +153,33 @@ TEST(PointRun, SandUniaxialStrainToTwoAtThreeRates) {
   }
 }
 
+TEST(PointRun, NearlyElasticReleaseNeverLowersTheEntropy) {
+  // The state of the sand next to a copper flyer in the host's nearly elastic run (tau0 x 1e9,
+  // docs/robustness.md): a shock-like load to 0.4877 g/cm3, a hold, and the release to 0.32 g/cm3
+  // at the host's step of 15 ns. The release is reversible but for compaction and heat exchange,
+  // so the entropy the EOS recovers from the energy must not fall in any step. (With the
+  // compaction force evaluated at the strain of n and the density of n+1 it fell by 1.5e-3 cv.)
+  ver::Material m = point_test::material();
+  m.dc.compression.tau0 *= 1e9;
+  m.dc.tension.tau0 *= 1e9;
+  const double cvs = m.eos.solid.cv;
+  for (const char* heat : {"kinetic", "adiabatic"}) {
+    SCOPED_TRACE(heat);
+    const point_test::Run run = run_text(m, std::string("dt = 1.5e-8\nheat = ") + heat +
+                                                "\n"
+                                                "uniaxial_strain rate = 1e6 density = 0.4877\n"
+                                                "uniaxial_strain rate = 0 duration = 6e-6\n"
+                                                "uniaxial_strain rate = 1.7e5 density = 0.32\n");
+    expect_sound(run);
+    const Csv& c = run.csv;
+    const std::vector<double> S = c.column("S_kJ_gK"), s11 = c.column("sigma11_GPa");
+    EXPECT_GT(*std::max_element(s11.begin(), s11.end()), 0.5) << "the release ends in tension";
+    double worst = 0.0;
+    for (std::size_t k = 1; k < S.size(); ++k) worst = std::min(worst, S[k] - S[k - 1]);
+    EXPECT_GE(worst, -1e-12 * cvs) << "largest fall of S in one step: " << worst / cvs << " cv";
+  }
+}
+
 TEST(PointRun, SummaryBalanceAgreesWithTheColumns) {
   // the driver's own balance (EnergyBalance fed through balance_row) against the CSV read back
   ver::point::PathFileResult parsed =

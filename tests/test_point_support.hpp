@@ -76,17 +76,22 @@ struct Run {
   Csv csv;
 };
 
-/// Parses `text` as a path file (ASSERT-style failure if it does not parse) and runs it.
-inline Run run_text(const std::string& text, const std::string& name = "SAND") {
+/// Parses `text` as a path file (throws if it does not parse) and runs it on the material `m`.
+inline Run run_text(const ver::Material& m, const std::string& text) {
   ver::point::PathFileResult parsed = ver::point::parse_path_file(text, "test.path");
   if (!parsed.path) throw std::runtime_error(ver::format_all(parsed.errors));
   std::ostringstream out;
   ver::point::CsvWriter writer(out);
   Run run;
-  run.result = ver::point::run_path(material(name), *parsed.path,
-                                    [&](const ver::point::Row& row) { writer(row); });
+  run.result =
+      ver::point::run_path(m, *parsed.path, [&](const ver::point::Row& row) { writer(row); });
   run.csv = parse_csv(out.str());
   return run;
+}
+
+/// The same on the VP_data row `name` of data/VP_data.
+inline Run run_text(const std::string& text, const std::string& name = "SAND") {
+  return run_text(material(name), text);
 }
 
 /// The energy balance recomputed here from the CSV columns alone: e(end) - e(0) against the

@@ -78,10 +78,23 @@ TEST(Update, BackwardEulerResidualsVanish) {
   ASSERT_EQ(r.status, UpdateStatus::kOk) << describe(r.status);
   EXPECT_LT(isv.theta, before.theta);  // compacted
   // Re-evaluate the state in which theta and chi were solved: (rho_new, S_n), the returned theta
-  // and chi, and the strains at n (zero here; the stress return comes after, SPEC section 3).
+  // and chi, and the solid's strain predicted at n+1: the elastic trial a* = a_n + dt D'/rho_half
+  // (a_n = 0 here) returned with G2 at (rho_new, theta_n).
+  const double rho_half = 0.5 * (before.rho_old + in.rho_new);
+  const double a_trial = dt * (2.0 / 3.0) * in.D[0] / rho_half;  // the 11 part; 22 = 33 = -11/2
+  const double G2_n =
+      eos::solid_shear_modulus(k.eos.solid, in.rho_new * (1 - before.c) / (1 - before.theta));
+  const double to_stress = 2 * G2_n * in.rho_new;
+  const double s_trial = to_stress * std::abs(a_trial) * std::sqrt(1.5);  // |(1, -1/2, -1/2)|
+  const ReturnSolve ret =
+      stress_return(k.strength.compression, k.strength.N0, k.strength.M, G2_n, s_trial, dt,
+                    levels.solver.tolerance, levels.solver.max_iterations);
+  ASSERT_TRUE(ret.converged);
+  const double a11 = a_trial * ret.s / s_trial;
+  ASSERT_LT(ret.s, 0.5 * s_trial);  // plastic: the frame's strain is not the trial's
   eos::MixtureIsv e = eos_isv(isv);
-  e.e = before.e;
-  e.lambda = before.lambda;
+  e.e = {(1 - isv.theta) * a11, (1 - isv.theta) * -0.5 * a11, 0, 0, 0};
+  e.lambda = {-a11, 0.5 * a11, 0, 0, 0};
   const eos::MixturePoint s = eos::evaluate(k.eos, in.rho_new, before.S_old, e);
   const double theta0 = theta0_of_pressure(k.compaction, in.p_old);
   const double psi = s.Pi0 * psi0(k.compaction, isv.theta, theta0);
