@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "driver_stub/hydro/diagnostics.hpp"
 #include "driver_stub/hydro/kick.hpp"
 #include "tests/test_hydro_support.hpp"
 
@@ -89,6 +90,64 @@ TEST_P(Boundaries, WallReflectsTheShock) {
   EXPECT_EQ(u[h.state.cells], 0.0);
   const double up = 1e4, p_shock = 8.93 * (3.94e5 + 1.49 * up) * up;
   EXPECT_GT(mean_pressure(h, 1.9, 1.99), 1.8 * p_shock);  // doubled by the reflection
+}
+
+/// Copper over [x0, x1] cm in `cells` cells: one slab at u cm/s, or (x0 < 0) two slabs meeting at
+/// x = 0, at u and u2.
+std::string slab(const std::string& mode, double x0, double x1, int cells, double u,
+                 const std::string& left, const std::string& right, double u2 = 0.0) {
+  const std::string second =
+      x0 < 0.0 ? fmt::format(
+                     "package b\n material 1  x 0.0 {}  density 8.93  velocity {}\n"
+                     "endpackage",
+                     x1, u2)
+               : std::string();
+  return fmt::format(R"(
+control
+  tstop = 2e-6  cfl = 0.5  mode = {}
+endcontrol
+mesh
+  x0 = {}  x1 = {}  cells = {}
+endmesh
+eos
+  mat1 mgrun copper
+endeos
+epdata
+  matep 1 sg copper
+endepdata
+diatom
+  package a
+    material 1  x {} {}  density 8.93  velocity {}
+  endpackage
+  {}
+enddiatom
+boundary
+  left {}
+  right {}
+endboundary
+)",
+                     mode, x0, x1, cells, x0, x0 < 0.0 ? 0.0 : x1, u, second, left, right);
+}
+
+TEST(WallStart, SlabStartedAgainstAWallIsHalfASymmetricImpact) {
+  // 4 km/s copper onto a wall, Lagrangian: the wall is the mirror plane of two slabs meeting at
+  // 4 km/s each, so the two runs must agree cell for cell and in the energy balance. (Eulerian,
+  // the free rear of a slab leaving the mesh loses kinetic energy in the remap, 3 %, on both.)
+  // (Before the set-up stopped the wall node, the first step was chosen with the wall cell not yet
+  // compressing and crushed it by a third; the energy balance was +3.8e-3 on 100 cells, first order
+  // in dx.)
+  ver::hydro::Hydro wall = ver::test::make(slab("lagrangian", 0.0, 1.0, 100, -4e5, "wall", "free"));
+  ver::hydro::Hydro pair =
+      ver::test::make(slab("lagrangian", -1.0, 1.0, 200, 4e5, "free", "free", -4e5));
+  EXPECT_EQ(ver::hydro::velocity_now(wall)[0], 0.0);
+  ver::test::run_to(wall, 2e-6);
+  ver::test::run_to(pair, 2e-6);
+  EXPECT_EQ(wall.state.cycle, pair.state.cycle);
+  const ver::hydro::BalanceReport bw = ver::hydro::balance(wall), bp = ver::hydro::balance(pair);
+  EXPECT_NEAR(bw.energy_error, bp.energy_error, 1e-12);
+  EXPECT_LT(std::abs(bw.energy_error), 1e-4);
+  const std::vector<double> rw = ver::test::densities(wall), rp = ver::test::densities(pair);
+  for (int j = 0; j < 100; ++j) EXPECT_NEAR(rw[j], rp[100 + j], 1e-9 * rp[100 + j]) << j;
 }
 
 INSTANTIATE_TEST_SUITE_P(BothModes, Boundaries, ::testing::Values("lagrangian", "eulerian"));

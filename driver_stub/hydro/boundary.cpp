@@ -66,6 +66,11 @@ void setup_boundary(Hydro& h, const Boundary& spec, bool left_side, BoundarySide
   const int node = left_side ? 0 : h.cells();
   if (spec.kind == BoundaryKind::kInflow) {
     inflow_state(h, spec, side);
+  } else if (spec.kind == BoundaryKind::kWall) {
+    // The wall holds from t = 0: a node the deck set moving would be stopped by the first kick
+    // with its kinetic energy unaccounted, and the first step, chosen before that, would crush
+    // the wall cell in one step (docs/host.md, section 4).
+    h.state.u[node] = 0.0;
   } else if (spec.kind == BoundaryKind::kTransmissive) {
     double p = 0.0;
     const double v = h.state.x[cell + 1] - h.state.x[cell];
