@@ -1,14 +1,16 @@
 // The CI subset of the extremes matrix (tools/extremes.py, docs/robustness.md): the hardest
 // cases on small meshes (0.025 cm cells, short times), checked at 16 times of each run: every value
 // finite, rho > 0 and T > 0 of every material present, 0 < theta < 1 in every sand cell, the sand's
-// entropy never below its uniform initial value (nothing conducts heat between cells), mass
-// conserved to 1e-12 and the energy balance within 1e-2 (the bound of the matrix).
+// entropy never below its uniform initial value (nothing conducts heat between cells) and, in
+// Lagrangian mode, never falling in a cell from one check to the next, mass conserved to 1e-12
+// and the energy balance within 1e-2 (the bound of the matrix).
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "driver_stub/hydro/diagnostics.hpp"
 #include "tests/test_hydro_support.hpp"
@@ -149,16 +151,41 @@ double initial_entropy(const ver::hydro::Hydro& h) {
   return 0.0;
 }
 
+/// The sand's entropy per cell (NaN where there is none).
+std::vector<double> sand_entropy(const ver::hydro::Hydro& h) {
+  std::vector<double> out(static_cast<std::size_t>(h.state.cells), NAN);
+  for (int k = 0; k < h.nmat(); ++k) {
+    const auto& m = h.materials[k];
+    if (m.eos != ver::hydro::EosKind::kVer) continue;
+    const int ent = column(m, "ENT");
+    const auto& f = h.state.mats[k];
+    for (int j = 0; j < h.state.cells; ++j)
+      if (f.present(j)) out[j] = f.xv[m.nxv() * j + ent];
+  }
+  return out;
+}
+
 class HydroExtremes : public ::testing::TestWithParam<ExtremeCase> {};
 
 TEST_P(HydroExtremes, StaysPhysicalAndConserves) {
   const ExtremeCase& c = GetParam();
   ver::hydro::Hydro h = ver::test::make(extreme_deck(c), fmt::format("{}.in", c.name));
   const double s0 = initial_entropy(h);
+  const bool lagrangian = std::string(c.mode) == "lagrangian";
+  std::vector<double> entropy = sand_entropy(h);
   Extremes seen;
   for (int part = 1; part <= kChecks; ++part) {
     ver::test::run_to(h, c.tstop * part / kChecks);
     const Extremes now = check_state(h, s0);
+    if (lagrangian) {  // a cell is a material element: its entropy can only grow
+      const std::vector<double> later = sand_entropy(h);
+      for (int j = 0; j < h.state.cells; ++j) {
+        if (!std::isfinite(entropy[j]) || !std::isfinite(later[j])) continue;
+        EXPECT_GE(later[j] - entropy[j], -kEntropyTol * kCvRef)
+            << "cell " << j + 1 << " at t = " << h.state.t << " s";
+      }
+      entropy = later;
+    }
     if (HasFailure()) return;
     seen.p_min = std::min(seen.p_min, now.p_min);
     seen.rho_max = std::max(seen.rho_max, now.rho_max);
@@ -172,15 +199,16 @@ TEST_P(HydroExtremes, StaysPhysicalAndConserves) {
 
 INSTANTIATE_TEST_SUITE_P(
     Hardest, HydroExtremes,
-    ::testing::Values(ExtremeCase{"rho0p05_v20", 0.05, 20.0, 0.5, 0.0, false, "lagrangian", 4.6e-7},
-                      ExtremeCase{"rho2p63_v20", 2.63, 20.0, 0.5, 0.0, false, "eulerian", 4.6e-7},
-                      ExtremeCase{"rho2p63_v0p01", 2.63, 0.01, 0.5, 0.0, false, "lagrangian", 5e-6},
-                      ExtremeCase{"spall_rho2p2", 2.2, 0.5, 0.5, 0.0, true, "eulerian", 1.5e-5},
-                      ExtremeCase{"spall_rho0p4", 0.4, 1.0, 0.5, 0.0, true, "lagrangian", 2e-5},
-                      ExtremeCase{"stiff_v15_cfl0p9", 0.4, 15.0, 0.9, 9.0, false, "eulerian", 6e-7},
-                      ExtremeCase{"elastic_v9", 0.4, 9.0, 0.5, -9.0, false, "lagrangian", 1e-6},
-                      ExtremeCase{"rho0p05_cfl0p05", 0.05, 1.0, 0.05, 0.0, false, "eulerian",
-                                  2e-6}),
+    ::testing::Values(
+        ExtremeCase{"rho0p05_v20", 0.05, 20.0, 0.5, 0.0, false, "lagrangian", 4.6e-7},
+        ExtremeCase{"rho2p63_v20", 2.63, 20.0, 0.5, 0.0, false, "eulerian", 4.6e-7},
+        ExtremeCase{"rho2p63_v0p01", 2.63, 0.01, 0.5, 0.0, false, "lagrangian", 5e-6},
+        ExtremeCase{"spall_rho2p2", 2.2, 0.5, 0.5, 0.0, true, "eulerian", 1.5e-5},
+        ExtremeCase{"spall_rho0p4", 0.4, 1.0, 0.5, 0.0, true, "lagrangian", 2e-5},
+        ExtremeCase{"stiff_v15_cfl0p9", 0.4, 15.0, 0.9, 9.0, false, "eulerian", 6e-7},
+        ExtremeCase{"elastic_v9", 0.4, 9.0, 0.5, -9.0, false, "lagrangian", 1e-6},
+        ExtremeCase{"elastic_release", 0.4, 1.0, 0.5, -9.0, false, "lagrangian", 9.23e-6},
+        ExtremeCase{"rho0p05_cfl0p05", 0.05, 1.0, 0.05, 0.0, false, "eulerian", 2e-6}),
     [](const ::testing::TestParamInfo<ExtremeCase>& i) { return std::string(i.param.name); });
 
 }  // namespace
