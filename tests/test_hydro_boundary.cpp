@@ -1,8 +1,12 @@
 // Boundary conditions: a transmissive side lets a shock leave without a reflection; an inflow
 // side acts as a semi-infinite slab of the inflow state (the rarefaction from the rear never
-// comes), a free side releases the pressure; a wall reflects.
+// comes), a free side releases the pressure; a wall reflects, and a slab started against it is
+// the mirror half of a symmetric impact.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
 
 #include "driver_stub/hydro/diagnostics.hpp"
 #include "driver_stub/hydro/kick.hpp"
@@ -10,32 +14,46 @@
 
 namespace {
 
-std::string copper(const std::string& mode, const std::string& left, const std::string& right,
-                   double flyer_end) {
+/// A slab of the copper package: x in [lo, hi] cm at velocity u cm/s.
+struct Slab {
+  double lo, hi, u;
+};
+
+/// Copper slabs on the mesh [x0, x1] cm of `cells` cells; `sg`: with Steinberg-Guinan strength.
+std::string copper_deck(const std::string& mode, double x0, double x1, int cells, double tstop,
+                        const std::vector<Slab>& slabs, const std::string& left,
+                        const std::string& right, bool sg) {
+  std::string packages;
+  for (std::size_t k = 0; k < slabs.size(); ++k)
+    packages += fmt::format(
+        "  package p{}\n    material 1  x {} {}  density 8.93  velocity {}\n  endpackage\n", k,
+        slabs[k].lo, slabs[k].hi, slabs[k].u);
   return fmt::format(R"(
 control
-  tstop = 1e-5  cfl = 0.5  mode = {}
+  tstop = {}  cfl = 0.5  mode = {}
 endcontrol
 mesh
-  x0 = 0.0  x1 = 2.0  cells = 400
+  x0 = {}  x1 = {}  cells = {}
 endmesh
 eos
   mat1 mgrun copper
 endeos
-diatom
-  package flyer
-    material 1  x 0.0 {}  density 8.93  velocity 2.0e4
-  endpackage
-  package target
-    material 1  x {} 2.0  density 8.93
-  endpackage
-enddiatom
+{}diatom
+{}enddiatom
 boundary
   left {}
   right {}
 endboundary
 )",
-                     mode, flyer_end, flyer_end, left, right);
+                     tstop, mode, x0, x1, cells,
+                     sg ? "epdata\n  matep 1 sg copper\nendepdata\n" : "", packages, left, right);
+}
+
+/// A 0.2 km/s copper flyer on [0, flyer_end] cm against copper at rest up to 2 cm, 400 cells.
+std::string copper(const std::string& mode, const std::string& left, const std::string& right,
+                   double flyer_end) {
+  return copper_deck(mode, 0.0, 2.0, 400, 1e-5, {{0.0, flyer_end, 2.0e4}, {flyer_end, 2.0, 0.0}},
+                     left, right, false);
 }
 
 /// Mean pressure of the cells in [a, b] (cm).
@@ -92,43 +110,6 @@ TEST_P(Boundaries, WallReflectsTheShock) {
   EXPECT_GT(mean_pressure(h, 1.9, 1.99), 1.8 * p_shock);  // doubled by the reflection
 }
 
-/// Copper over [x0, x1] cm in `cells` cells: one slab at u cm/s, or (x0 < 0) two slabs meeting at
-/// x = 0, at u and u2.
-std::string slab(const std::string& mode, double x0, double x1, int cells, double u,
-                 const std::string& left, const std::string& right, double u2 = 0.0) {
-  const std::string second =
-      x0 < 0.0 ? fmt::format(
-                     "package b\n material 1  x 0.0 {}  density 8.93  velocity {}\n"
-                     "endpackage",
-                     x1, u2)
-               : std::string();
-  return fmt::format(R"(
-control
-  tstop = 2e-6  cfl = 0.5  mode = {}
-endcontrol
-mesh
-  x0 = {}  x1 = {}  cells = {}
-endmesh
-eos
-  mat1 mgrun copper
-endeos
-epdata
-  matep 1 sg copper
-endepdata
-diatom
-  package a
-    material 1  x {} {}  density 8.93  velocity {}
-  endpackage
-  {}
-enddiatom
-boundary
-  left {}
-  right {}
-endboundary
-)",
-                     mode, x0, x1, cells, x0, x0 < 0.0 ? 0.0 : x1, u, second, left, right);
-}
-
 TEST(WallStart, SlabStartedAgainstAWallIsHalfASymmetricImpact) {
   // 4 km/s copper onto a wall, Lagrangian: the wall is the mirror plane of two slabs meeting at
   // 4 km/s each, so the two runs must agree cell for cell and in the energy balance. (Eulerian,
@@ -136,9 +117,11 @@ TEST(WallStart, SlabStartedAgainstAWallIsHalfASymmetricImpact) {
   // (Before the set-up stopped the wall node, the first step was chosen with the wall cell not yet
   // compressing and crushed it by a third; the energy balance was +3.8e-3 on 100 cells, first order
   // in dx.)
-  ver::hydro::Hydro wall = ver::test::make(slab("lagrangian", 0.0, 1.0, 100, -4e5, "wall", "free"));
+  ver::hydro::Hydro wall = ver::test::make(
+      copper_deck("lagrangian", 0.0, 1.0, 100, 2e-6, {{0.0, 1.0, -4e5}}, "wall", "free", true));
   ver::hydro::Hydro pair =
-      ver::test::make(slab("lagrangian", -1.0, 1.0, 200, 4e5, "free", "free", -4e5));
+      ver::test::make(copper_deck("lagrangian", -1.0, 1.0, 200, 2e-6,
+                                  {{-1.0, 0.0, 4e5}, {0.0, 1.0, -4e5}}, "free", "free", true));
   EXPECT_EQ(ver::hydro::velocity_now(wall)[0], 0.0);
   ver::test::run_to(wall, 2e-6);
   ver::test::run_to(pair, 2e-6);
