@@ -36,8 +36,11 @@ struct RatioSolve {
 };
 
 /// Root of r + beta sinh(r) = r_n (|dr| <= tolerance, at most max_iterations Newton steps).
+/// Newton starts from `guess` when it lies between 0 and the bound (a nearby root, e.g. the
+/// previous trial's), else from the bound; from the near side of the root the first step lands
+/// beyond it (convexity) and the iterate is kept within [0, bound], so it stays monotone after.
 inline RatioSolve solve_temperature_ratio(double r_n, double beta, double tolerance,
-                                          int max_iterations) {
+                                          int max_iterations, double guess = 0.0) {
   RatioSolve out;
   if (r_n == 0.0 || beta == 0.0) {
     out.r = r_n;
@@ -46,14 +49,16 @@ inline RatioSolve solve_temperature_ratio(double r_n, double beta, double tolera
   }
   const double sign = r_n > 0.0 ? 1.0 : -1.0;
   const double bound = std::min(std::abs(r_n), std::asinh(std::abs(r_n) / beta));
-  double r = sign * bound;  // on the far side of the root from 0: monotone Newton
+  // from the bound: on the far side of the root from 0, monotone Newton
+  double r = guess * sign > 0.0 && guess * sign < bound ? guess : sign * bound;
   for (int it = 1; it <= max_iterations; ++it) {
     out.iterations = it;
     const double ex = std::exp(r), inv = 1.0 / ex;  // sinh and cosh from one exponential
     const double f = r + beta * 0.5 * (ex - inv) - r_n;
     const double step = f / (1.0 + beta * 0.5 * (ex + inv));
     r -= step;
-    if (r * sign < 0.0) r = 0.0;  // safeguard: the root never changes sign
+    if (r * sign < 0.0) r = 0.0;             // safeguard: the root never changes sign
+    if (r * sign > bound) r = sign * bound;  // nor leaves the bound
     if (std::abs(step) <= tolerance) {
       out.r = r;
       out.converged = true;

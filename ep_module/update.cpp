@@ -63,6 +63,7 @@ struct Frame {
   double rho, S, dt, theta_old, chi_old;
   Deviator5 a;
   double c;
+  mutable double r_last = 0.0;  // the last trial's ln(T1/T2) root: the next trial's Newton start
 };
 
 /// Extra variables at trial (theta, chi) under the convention e1_ij = 0 (SPEC section 2):
@@ -107,8 +108,9 @@ Trial trial(const Frame& f, double theta) {
   if (f.levels.heat == HeatExchange::kKinetic) {
     const double beta = 2.0 * kappa * f.dt * heat_transfer_coefficient(f.k.heat, theta) / f.rho;
     const RatioSolve s = solve_temperature_ratio(r_n, beta, f.levels.solver.tolerance,
-                                                 f.levels.solver.max_iterations);
+                                                 f.levels.solver.max_iterations, f.r_last);
     r = s.r;
+    f.r_last = r;
     t.heat.iterations = s.iterations;
     t.heat.converged = s.converged;
   }

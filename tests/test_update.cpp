@@ -196,6 +196,26 @@ TEST(Update, StressReturnSatisfiesTheImplicitEquation) {
   }
 }
 
+TEST(Update, TemperatureRatioRootFromAnyStart) {
+  // r + beta sinh(r) = r_n from the bound (cold) and from guesses on both sides of the root,
+  // outside the bracket and of the wrong sign: the same root, never more than one extra step.
+  for (double r_n : {-20.0, -1.0, -1e-6, 1e-6, 0.3, 5.0, 40.0}) {
+    for (double beta : {1e-8, 1e-2, 1.0, 1e3, 1e9}) {
+      const RatioSolve cold = solve_temperature_ratio(r_n, beta, 1e-14, 100);
+      ASSERT_TRUE(cold.converged) << r_n << " " << beta;
+      const double slope = 1.0 + beta * std::cosh(cold.r);  // the residual of an error dr
+      EXPECT_NEAR(cold.r + beta * std::sinh(cold.r), r_n, 1e-14 * slope + 1e-15 * std::abs(r_n));
+      for (double f : {-1.0, 0.0, 0.01, 0.5, 0.999, 1.001, 2.0, 1e3}) {
+        const RatioSolve warm = solve_temperature_ratio(r_n, beta, 1e-14, 100, f * cold.r);
+        ASSERT_TRUE(warm.converged) << r_n << " " << beta << " " << f;
+        EXPECT_NEAR(warm.r, cold.r, 1e-13 * std::max(1.0, std::abs(cold.r)))
+            << r_n << " " << beta << " " << f;
+        EXPECT_LE(warm.iterations, cold.iterations + 1) << r_n << " " << beta << " " << f;
+      }
+    }
+  }
+}
+
 TEST(Update, SecondLawAndBoundsOnRandomSteps) {
   const Material m = sand();
   const UpdateConstants k = update_constants(m);
