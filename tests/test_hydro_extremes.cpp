@@ -36,45 +36,20 @@ constexpr int kChecks = 16;  // states checked per run, evenly spaced in time
 constexpr double kEnergyTol = 1e-2;
 
 std::string extreme_deck(const ExtremeCase& c) {
-  const double v = c.v * 1e5;
-  const double flyer =
+  ver::test::CopperOnSand d;
+  d.mode = c.mode;
+  d.tstop = c.tstop;
+  d.cfl = c.cfl;
+  d.velocity = c.v * 1e5;
+  d.rho = c.rho;
+  d.flyer_end =
       c.spall ? 0.2
               : std::max(1.0, std::ceil(1.1 * c.tstop * (3.94 + 1.49 * c.v) * 1e5 / 0.5) * 0.5);
-  const double x1 = flyer + (c.spall ? 1.0 : 1.5);
-  const std::string strength =
-      c.lgep == 0.0 ? "" : fmt::format(" LGEP1 = {} LGEP2 = {}", -2.0 + c.lgep, 3.0 + c.lgep);
-  const std::string left =
-      c.spall ? "left free" : fmt::format("left inflow material 1 density 8.93 velocity {}", v);
-  return fmt::format(R"(
-control
-  tstop = {}  cfl = {}  mode = {}
-endcontrol
-mesh
-  x0 = 0.0  x1 = {}  cells = {}
-endmesh
-eos
-  mat1 mgrun copper
-  mat2 ve pmma R0={} T0=0.00121107266 CV=2.65
-endeos
-epdata
-  matep 1 sg copper
-  matep 2 VER SAND RHO = {}{}
-endepdata
-diatom
-  package flyer
-    material 1  x 0.0 {}  density 8.93  velocity {}
-  endpackage
-  package sand
-    material 2  x {} {}  density {}
-  endpackage
-enddiatom
-boundary
-  {}
-  right free
-endboundary
-)",
-                     c.tstop, c.cfl, c.mode, x1, static_cast<int>(std::lround(x1 / kDx)), c.rho,
-                     c.rho, strength, flyer, v, flyer, x1, c.rho, left);
+  d.x1 = d.flyer_end + (c.spall ? 1.0 : 1.5);
+  d.cells = static_cast<int>(std::lround(d.x1 / kDx));
+  if (c.lgep != 0.0) d.matep = fmt::format(" LGEP1 = {} LGEP2 = {}", -2.0 + c.lgep, 3.0 + c.lgep);
+  if (c.spall) d.left = "left free";
+  return ver::test::copper_on_sand_deck(d);
 }
 
 int column(const ver::hydro::Material& m, const std::string& key) {

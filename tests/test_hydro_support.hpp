@@ -27,51 +27,58 @@ inline hydro::Hydro make(const std::string& text, const std::string& name = "tes
 }
 
 /// A copper flyer (Mie-Grueneisen, Steinberg-Guinan; inflow left boundary: semi-infinite) on
-/// 0.4 g/cm3 sand (the VER model through the hooks) with a free right end. Host units.
+/// sand (the VER model through the hooks, 0.4 g/cm3 unless set) with a free right end. Host units.
 struct CopperOnSand {
   std::string mode = "eulerian";
-  double tstop = 0.0;   // s
-  double edit = 0.0;    // s between profiles (0: none)
+  double tstop = 0.0;  // s
+  double edit = 0.0;   // s between profiles (0: none)
+  double cfl = 0.5;
   std::string control;  // more control keys ("block = 7  threads = 2")
   int cells = 80;
   double x1 = 1.6;          // cm, the sand's right end
   double flyer_end = 0.6;   // cm, the copper/sand interface
   double velocity = 3.0e5;  // cm/s
+  double rho = 0.4;         // g/cm3, the sand's initial density (matep RHO and the ve line's R0)
+  std::string matep;        // more keys of the sand's matep line (" LGEP1 = -11 LGEP2 = -6")
+  std::string left;         // the left boundary ("left free"); empty: the inflow of the flyer
   std::string tail;         // blocks after the boundary block (tracers)
 };
 
 inline std::string copper_on_sand_deck(const CopperOnSand& d) {
-  return fmt::format(R"(
+  return fmt::format(
+      R"(
 control
-  tstop = {}  cfl = 0.5  mode = {}{}  {}
+  tstop = {}  cfl = {}  mode = {}{}  {}
 endcontrol
 mesh
   x0 = 0.0  x1 = {}  cells = {}
 endmesh
 eos
   mat1 mgrun copper
-  mat2 ve pmma R0=0.4 T0=0.00121107266 CV=2.65
+  mat2 ve pmma R0={} T0=0.00121107266 CV=2.65
 endeos
 epdata
   matep 1 sg copper
-  matep 2 VER SAND RHO = 0.4
+  matep 2 VER SAND RHO = {}{}
 endepdata
 diatom
   package flyer
     material 1  x 0.0 {}  density 8.93  velocity {}
   endpackage
   package sand
-    material 2  x {} {}  density 0.4
+    material 2  x {} {}  density {}
   endpackage
 enddiatom
 boundary
-  left inflow material 1 density 8.93 velocity {}
+  {}
   right free
 endboundary
 {})",
-                     d.tstop, d.mode, d.edit > 0.0 ? fmt::format("  edit = {}", d.edit) : "",
-                     d.control, d.x1, d.cells, d.flyer_end, d.velocity, d.flyer_end, d.x1,
-                     d.velocity, d.tail);
+      d.tstop, d.cfl, d.mode, d.edit > 0.0 ? fmt::format("  edit = {}", d.edit) : "", d.control,
+      d.x1, d.cells, d.rho, d.rho, d.matep, d.flyer_end, d.velocity, d.flyer_end, d.x1, d.rho,
+      d.left.empty() ? fmt::format("left inflow material 1 density 8.93 velocity {}", d.velocity)
+                     : d.left,
+      d.tail);
 }
 
 /// The whole file (binary).
