@@ -36,6 +36,18 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
+/// Runs `h` with its outputs in `dir`: from its start, or from the dump `resume`; stopped after
+/// cycle `stop` (0: to tstop). True when it completed.
+bool run_leg(ver::hydro::Hydro& h, const fs::path& dir, long stop = 0,
+             const fs::path& resume = {}) {
+  ver::hydro::RunOptions o;
+  o.log = nullptr;
+  o.out_dir = dir;
+  o.stop_cycle = stop;
+  o.resume = resume;
+  return ver::hydro::run_deck(h, o).completed;
+}
+
 /// The resumed run `h3` (outputs in `b`) equals the uninterrupted `h1` (outputs in `a`): every
 /// state array bit for bit, every profile and tracer file byte for byte, the summary but its
 /// wall-clock lines.
@@ -75,25 +87,18 @@ TEST_P(Restart, ResumedRunIsBitForBitTheUninterruptedOne) {
   const fs::path a = fresh_dir(std::string(GetParam()) + "_a");
   const fs::path b = fresh_dir(std::string(GetParam()) + "_b");
   ver::hydro::Hydro h1 = ver::test::make(deck);
-  ver::hydro::RunOptions o;
-  o.log = nullptr;
-  o.out_dir = a;
-  ASSERT_TRUE(ver::hydro::run_deck(h1, o).completed);
+  ASSERT_TRUE(run_leg(h1, a));
   const long total = h1.state.cycle;
   ASSERT_GT(total, 20);
 
   ver::hydro::Hydro h2 = ver::test::make(deck);
-  o.out_dir = b;
-  o.stop_cycle = total / 2 + 3;  // between two edits, tracer records in flight
-  const ver::hydro::RunOutcome stopped = ver::hydro::run_deck(h2, o);
-  EXPECT_FALSE(stopped.completed);
-  const fs::path dump = b / fmt::format("restart_{:08d}.dump", o.stop_cycle);
+  const long stop = total / 2 + 3;  // between two edits, tracer records in flight
+  EXPECT_FALSE(run_leg(h2, b, stop));
+  const fs::path dump = b / fmt::format("restart_{:08d}.dump", stop);
   ASSERT_TRUE(fs::exists(dump));
 
   ver::hydro::Hydro h3 = ver::test::make(deck);
-  o.stop_cycle = 0;
-  o.resume = dump;
-  ASSERT_TRUE(ver::hydro::run_deck(h3, o).completed);
+  ASSERT_TRUE(run_leg(h3, b, 0, dump));
   EXPECT_EQ(h3.state.cycle, total);
   expect_same_run(h1, a, h3, b);
 }
@@ -105,10 +110,7 @@ TEST_P(Restart, StoppedAndResumedAtSeveralPointsInAChain) {
   const fs::path a = fresh_dir(std::string(GetParam()) + "_chain_a");
   const fs::path b = fresh_dir(std::string(GetParam()) + "_chain_b");
   ver::hydro::Hydro h1 = ver::test::make(deck);
-  ver::hydro::RunOptions o;
-  o.log = nullptr;
-  o.out_dir = a;
-  ASSERT_TRUE(ver::hydro::run_deck(h1, o).completed);
+  ASSERT_TRUE(run_leg(h1, a));
   const long total = h1.state.cycle;
   ASSERT_GT(total, 20);
   long edit_cycle = 0;  // the cycle of the second profile (t = 0.5 us), from its header line
@@ -121,22 +123,17 @@ TEST_P(Restart, StoppedAndResumedAtSeveralPointsInAChain) {
   }
   ASSERT_GT(edit_cycle, 1);
   ASSERT_LT(edit_cycle, total / 2);
-  o.out_dir = b;
   fs::path dump;
   for (const long stop : {1L, edit_cycle, total / 2 + 3, total - 1}) {
     SCOPED_TRACE(fmt::format("stop after cycle {} of {}", stop, total));
     ver::hydro::Hydro h = ver::test::make(deck);
-    o.stop_cycle = stop;
-    o.resume = dump;
-    EXPECT_FALSE(ver::hydro::run_deck(h, o).completed);
+    EXPECT_FALSE(run_leg(h, b, stop, dump));
     EXPECT_EQ(h.state.cycle, stop);
     dump = b / fmt::format("restart_{:08d}.dump", stop);
     ASSERT_TRUE(fs::exists(dump));
   }
   ver::hydro::Hydro h3 = ver::test::make(deck);
-  o.stop_cycle = 0;
-  o.resume = dump;
-  ASSERT_TRUE(ver::hydro::run_deck(h3, o).completed);
+  ASSERT_TRUE(run_leg(h3, b, 0, dump));
   expect_same_run(h1, a, h3, b);
 }
 
@@ -157,11 +154,7 @@ TEST(Restart, DamagedOrForeignDumpsAreRejected) {
   const std::string deck = sand_deck("eulerian", 40);
   const fs::path d = fresh_dir("damaged");
   ver::hydro::Hydro h = ver::test::make(deck);
-  ver::hydro::RunOptions o;
-  o.log = nullptr;
-  o.out_dir = d;
-  o.stop_cycle = 10;
-  ver::hydro::run_deck(h, o);
+  run_leg(h, d, 10);
   const fs::path dump = d / "restart_00000010.dump";
   ASSERT_TRUE(fs::exists(dump));
   EXPECT_EQ(read_error(deck, dump), "");
@@ -193,11 +186,7 @@ TEST(Restart, EveryTruncationAndByteFlipIsRejected) {
     const std::string deck = sand_deck(mode, 24);
     const fs::path d = fresh_dir(std::string("sweep_") + mode);
     ver::hydro::Hydro h = ver::test::make(deck);
-    ver::hydro::RunOptions o;
-    o.log = nullptr;
-    o.out_dir = d;
-    o.stop_cycle = 7;
-    ver::hydro::run_deck(h, o);
+    run_leg(h, d, 7);
     const fs::path dump = d / "restart_00000007.dump";
     ASSERT_TRUE(fs::exists(dump));
     const std::string good = slurp(dump);
