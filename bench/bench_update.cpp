@@ -6,8 +6,11 @@
 // ns. Argument "level": 0 full model, 1 adiabatic phases (no heat exchange), 2 instantaneous
 // temperature equilibrium, 3 instantaneous pressure equilibrium, 4 no strength.
 // Counters: ns_per_cell (the console appends "s" to inverted rates: "ns_per_cell=812s" reads
-// 812 ns), mean and max iterations of the compaction, heat and strength solves, failures
-// (status other than kOk; must be 0).
+// 812 ns), mean and max iterations of the compaction, heat and strength solves (level 0: the
+// compaction count is the coupled Newton's steps in (theta, r), the heat count its scalar r
+// solves), fallbacks of the coupled Newton to the nested solve per 1e5 cells, failures (status
+// other than kOk; must be 0). Argument "level" 5: the full model by the nested solve alone
+// (ModelLevels::coupled = false), the previous solver, for comparison.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -69,6 +72,7 @@ ModelLevels level(int index) {
   if (index == 2) l.heat = HeatExchange::kEquilibrium;
   if (index == 3) l.compaction = Compaction::kEquilibrium;
   if (index == 4) l.strength = false;
+  if (index == 5) l.coupled = false;
   return l;
 }
 
@@ -84,8 +88,9 @@ void BM_UpdateBlock(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   double its[3] = {0, 0, 0}, max_its[3] = {0, 0, 0};
-  int failures = 0;
+  int failures = 0, fallbacks = 0;
   for (const CellResult& r : out) {
+    fallbacks += r.fallbacks;
     const int n[3] = {r.compaction_iterations, r.heat_iterations, r.strength_iterations};
     for (int j = 0; j < 3; ++j) {
       its[j] += n[j];
@@ -99,11 +104,12 @@ void BM_UpdateBlock(benchmark::State& state) {
     state.counters[std::string("max_its_") + names[j]] = max_its[j];
   }
   state.counters["failures"] = failures;
+  state.counters["fallbacks_per_1e5"] = 1e5 * fallbacks / static_cast<double>(kCells);
   state.counters["ns_per_cell"] = benchmark::Counter(
       static_cast<double>(kCells) * 1e-9,
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_UpdateBlock)->ArgName("level")->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UpdateBlock)->ArgName("level")->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 
 /// The memory floor: read the inputs and state of every cell, write the state and the outputs.
 void BM_StreamUpdateArrays(benchmark::State& state) {

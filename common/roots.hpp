@@ -1,4 +1,7 @@
-// Bracketed root finding (Brent's method): tolerance, iteration cap, never leaves the bracket.
+// The library's safeguarded 1-D root finding: one result struct, Brent's method in a bracket, a
+// Newton iteration safeguarded by a bracket (bisection when a step leaves it), and the cap of
+// every bracket search. Each has a tolerance and an iteration cap and never leaves its bracket.
+// (The mock host keeps its own root finders: it may include only the ABI header.)
 #pragma once
 
 #include <cmath>
@@ -7,12 +10,47 @@
 
 namespace ver {
 
+/// Steps of any bracket search (expansion or halving towards a limit) before it reports that no
+/// bracket was found: far more than any search in the library takes (a halving search reaches
+/// 2^-200 of its start, a growing one 1.6^200).
+inline constexpr int kMaxBracketSteps = 200;
+
 struct RootResult {
   double x = 0.0;
   double f = 0.0;
   int iterations = 0;
   bool converged = false;
 };
+
+/// Safeguarded Newton for an increasing g on [lo, hi] with g(lo) < 0 <= g(hi), from x0 in it.
+/// `g_and_slope(x, slope)` returns g(x) and sets slope = g'(x). A step that leaves the bracket
+/// is replaced by bisection; each new value of g narrows the bracket. Converged when a step is
+/// at most x_tol (absolute) or g = 0; `x` is the last iterate.
+template <class G>
+RootResult newton_in_bracket(G&& g_and_slope, double lo, double hi, double x0, double x_tol,
+                             int max_iterations) {
+  RootResult r;
+  double x = x0, slope = 0.0;
+  double g = g_and_slope(x, slope);
+  for (int it = 1; it <= max_iterations; ++it) {
+    r.iterations = it;
+    double next = x - g / slope;
+    if (!(next >= lo && next <= hi)) next = 0.5 * (lo + hi);  // safeguard: bisect
+    const double dx = next - x;
+    x = next;
+    g = g_and_slope(x, slope);
+    (g > 0.0 ? hi : lo) = x;
+    if (std::abs(dx) <= x_tol || g == 0.0) {
+      r.x = x;
+      r.f = g;
+      r.converged = true;
+      return r;
+    }
+  }
+  r.x = x;
+  r.f = g;
+  return r;
+}
 
 /// Root of f in [a, b] with f(a) f(b) <= 0 (fa, fb given); stops when the bracket is narrower
 /// than x_tol (absolute) or |f| <= f_tol.

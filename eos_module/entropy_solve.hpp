@@ -15,13 +15,13 @@
 #include <cmath>
 #include <limits>
 
+#include "common/roots.hpp"
+
 namespace ver::eos {
 
-struct EntropySolve {
-  double S = 0.0;
-  int iterations = 0;
-  bool converged = false;
-};
+using ver::RootResult;
+
+using EntropySolve = RootResult;  // x = S
 
 inline EntropySolve solve_log_sum_exp(double l1, double k1, double l2, double k2, double lnB,
                                       double tolerance, int max_iterations) {
@@ -48,7 +48,7 @@ inline EntropySolve solve_log_sum_exp(double l1, double k1, double l2, double k2
     const double floor =
         4.0 * kEps * ((std::abs(m) + std::abs(lnB) + 1.0) * k_max / dg + k_max * std::abs(S));
     if (k_max * std::abs(step) <= std::max(tolerance, floor)) {
-      r.S = S - step;
+      r.x = S - step;
       r.converged = true;
       return r;
     }
@@ -57,7 +57,7 @@ inline EntropySolve solve_log_sum_exp(double l1, double k1, double l2, double k2
     if (!(next >= lo && next <= hi)) next = 0.5 * (lo + hi);  // safeguard: stay in the bracket
     S = next;
   }
-  r.S = S;
+  r.x = S;
   return r;
 }
 

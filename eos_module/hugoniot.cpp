@@ -19,7 +19,7 @@ double solid_density_on_isotherm(const SolidConstants& s, double T, double p, in
   double a = std::log(s.rho0), fa = gap(a);
   double b = a, fb = fa;
   const double step = fa < 0.0 ? std::log(1.5) : -std::log(1.2);
-  for (int i = 0; i < 200 && (fa < 0.0) == (fb < 0.0); ++i) {
+  for (int i = 0; i < kMaxBracketSteps && (fa < 0.0) == (fb < 0.0); ++i) {
     a = b;
     fa = fb;
     b += step;

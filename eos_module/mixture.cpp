@@ -145,6 +145,13 @@ Forces forces(const MixtureConstants& k, double rho, double S, const MixtureIsv&
   f.dp2_dT2 = s.gamma * ph.rho2 * s.cv;
   f.p2 = r2 * C_r + (s.beta + 2.0) * W * ph.rho2 + s.gamma * ph.rho2 * Th + s.p0;  // eq. 11, 13
   f.work = 2.0 * W * ph.rho2;  // 2 G2 rho2^2 q2 with G2 = rho2 b0^2 delta^beta
+  // d(p2 - work)/drho2 at fixed S2 and rho2^2 q2: rho2^2 C_r is the cold pressure, beta W rho2
+  // goes as rho2^(beta+1), gamma rho2 cv (T2 - T0 delta^gamma) as rho2^(gamma+1).
+  const double C_rr =
+      s.a0 * s.a0 / (s.alpha * r2) * ((2.0 * s.alpha - 1.0) * da * da - (s.alpha - 1.0) * da);
+  const double cold_stiffness = 2.0 * ph.rho2 * C_r + r2 * C_rr + s.beta * (s.beta + 1.0) * W -
+                                s.gamma * (s.gamma + 1.0) * s.cv * s.T0 * dg;
+  f.dPi0_dtheta_cold = cold_stiffness * ph.rho2 / (1.0 - isv.theta);
   f.Pi0 = (f.p2 - f.p1 - f.work) / rho;
   f.Psi = 0.5 * (f.T1 - f.T2);
   if (!(f.T1 > 0.0 && f.T2 > 0.0 && std::isfinite(f.p1) && std::isfinite(f.p2) &&
@@ -185,7 +192,7 @@ MixturePoint energy_form(const MixtureConstants& k, double rho, double e, const 
   const EntropySolve r = solve_log_sum_exp(t.l1 + std::log(c * k.gas.cv), t.k1,
                                            t.l2 + std::log((1.0 - c) * k.solid.cv), t.k2,
                                            std::log(B), options.tolerance, options.max_iterations);
-  out = evaluate(k, rho, r.S, isv);
+  out = evaluate(k, rho, r.x, isv);
   out.iterations = r.iterations;
   if (!r.converged) out.status = EosStatus::kNoConvergence;
   return out;
@@ -202,7 +209,7 @@ MixturePoint temperature_form(const MixtureConstants& k, double rho, double T,
   const ThermalTerms t = temperature_terms(k, ph, isv);
   const EntropySolve r = solve_log_sum_exp(t.l1, t.k1, t.l2, t.k2, std::log(2.0 * T),
                                            options.tolerance, options.max_iterations);
-  out = evaluate(k, rho, r.S, isv);
+  out = evaluate(k, rho, r.x, isv);
   out.iterations = r.iterations;
   if (!r.converged) out.status = EosStatus::kNoConvergence;
   return out;

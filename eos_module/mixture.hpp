@@ -55,6 +55,11 @@ struct Forces {
   double dp2_dT2 = 0.0;       // gamma0 rho2 cvs: p2 is linear in T2 at fixed rho2
   double Pi0 = 0.0;           // (p2 - p1 - work) / rho
   double Psi = 0.0;           // (T1 - T2) / 2
+  // The part of rho dPi0/dtheta (at fixed chi, S and rho2^2 q2: the update's frame, where
+  // rho2 e2_ij = rho a_ij) that does not move with chi: the cold and shear stiffness of the solid
+  // and its thermal term at T2 = 0, times drho2/dtheta = rho2/(1-theta). The rest,
+  // ((gamma2+1) dp2_dT2 T2/(1-theta) + gamma1 p1/theta), scales with the temperatures.
+  double dPi0_dtheta_cold = 0.0;
 };
 
 Forces forces(const MixtureConstants& k, double rho, double S, const MixtureIsv& isv);

@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/roots.hpp"
+
 namespace ver {
 
 struct HeatExchangeConstants {
@@ -29,11 +31,7 @@ inline double heat_transfer_coefficient(const HeatExchangeConstants& k, double t
   return k.As * k_eff / (k.d0 * k.d0);
 }
 
-struct RatioSolve {
-  double r = 0.0;
-  int iterations = 0;
-  bool converged = false;
-};
+using RatioSolve = RootResult;  // x = r
 
 /// Root of r + beta sinh(r) = r_n (|dr| <= tolerance, at most max_iterations Newton steps).
 /// Newton starts from `guess` when it lies between 0 and the bound (a nearby root, e.g. the
@@ -43,7 +41,7 @@ inline RatioSolve solve_temperature_ratio(double r_n, double beta, double tolera
                                           int max_iterations, double guess = 0.0) {
   RatioSolve out;
   if (r_n == 0.0 || beta == 0.0) {
-    out.r = r_n;
+    out.x = r_n;
     out.converged = true;
     return out;
   }
@@ -60,12 +58,12 @@ inline RatioSolve solve_temperature_ratio(double r_n, double beta, double tolera
     if (r * sign < 0.0) r = 0.0;             // safeguard: the root never changes sign
     if (r * sign > bound) r = sign * bound;  // nor leaves the bound
     if (std::abs(step) <= tolerance) {
-      out.r = r;
+      out.x = r;
       out.converged = true;
       return out;
     }
   }
-  out.r = r;
+  out.x = r;
   return out;
 }
 

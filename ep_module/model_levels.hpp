@@ -21,6 +21,9 @@ struct ModelLevels {
   bool strength = true;  // rate-sensitive strength of the solid (eq. 2, 3, 15)
   HeatExchange heat = HeatExchange::kKinetic;
   Compaction compaction = Compaction::kKinetic;
+  // Kinetic compaction with kinetic heat exchange: one Newton system in (theta, r) (the nested
+  // solve as its fallback); false runs the nested solve alone (a reference for tests and bench).
+  bool coupled = true;
   eos::SolverOptions solver;  // tolerance and iteration cap of every iteration in the update
 };
 

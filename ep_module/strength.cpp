@@ -25,7 +25,7 @@ ReturnSolve stress_return(const RelaxationFit& fit, double N0, double M, double 
                           double dt, double tolerance, int max_iterations) {
   ReturnSolve out;
   if (!(s_trial > 0.0) || dt == 0.0) {
-    out.s = std::max(s_trial, 0.0);
+    out.x = std::max(s_trial, 0.0);
     out.converged = true;
     return out;
   }
@@ -39,33 +39,19 @@ ReturnSolve stress_return(const RelaxationFit& fit, double N0, double M, double 
     return u + softplus(L) - u_trial;
   };
   double slope = 0.0;
-  double hi = u_trial, g_hi = g_and_slope(hi, slope);
-  double lo = hi - 1.0, slope_lo = 0.0, g_lo = g_and_slope(lo, slope_lo);
-  for (int i = 0; i < 200 && g_lo >= 0.0; ++i) {
+  double hi = u_trial;
+  double lo = hi - 1.0, g_lo = g_and_slope(lo, slope);
+  for (int i = 0; i < kMaxBracketSteps && g_lo >= 0.0; ++i) {
     hi = lo;
-    g_hi = g_lo;
     lo -= 1.0;
-    g_lo = g_and_slope(lo, slope_lo);
+    g_lo = g_and_slope(lo, slope);
   }
   if (g_lo >= 0.0) return out;  // not bracketed: reported as not converged
-  double u = hi;
-  double g = g_hi;
-  g_and_slope(u, slope);
-  for (int it = 1; it <= max_iterations; ++it) {
-    out.iterations = it;
-    double next = u - g / slope;
-    if (!(next >= lo && next <= hi)) next = 0.5 * (lo + hi);  // safeguard: bisect
-    const double du = next - u;
-    u = next;
-    g = g_and_slope(u, slope);
-    (g > 0.0 ? hi : lo) = u;
-    if (std::abs(du) <= tolerance || g == 0.0) {
-      out.s = std::min(std::exp(u), s_trial);  // the root is <= s_trial; exp(ln x) may round up
-      out.converged = true;
-      return out;
-    }
-  }
-  out.s = std::exp(u);
+  const RootResult r = newton_in_bracket(g_and_slope, lo, hi, hi, tolerance, max_iterations);
+  out.iterations = r.iterations;
+  out.converged = r.converged;
+  // the root is <= s_trial; exp(ln x) may round up
+  out.x = r.converged ? std::min(std::exp(r.x), s_trial) : std::exp(r.x);
   return out;
 }
 

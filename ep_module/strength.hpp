@@ -2,6 +2,7 @@
 // stress deviator with tau(s) = tau0 exp(D0/s) / (N0 + M eps), eps = s/(2 G2), H = 0.
 #pragma once
 
+#include "common/roots.hpp"
 #include "ep_module/derived.hpp"
 
 namespace ver {
@@ -17,11 +18,7 @@ struct StrengthConstants {
 double log_dt_over_tau(const RelaxationFit& fit, double N0, double M, double G, double s,
                        double dt);
 
-struct ReturnSolve {
-  double s = 0.0;  // stress intensity at n+1, GPa
-  int iterations = 0;
-  bool converged = false;
-};
+using ReturnSolve = RootResult;  // x = s, the stress intensity at n+1, GPa
 
 /// Implicit return ds/dt = -s/tau(s) over dt from the elastic trial intensity s_trial:
 /// s + dt s / tau(s) = s_trial, solved for u = ln s by safeguarded Newton in (ln s_lo, ln s_trial].

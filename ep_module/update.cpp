@@ -5,6 +5,8 @@
 #include "common/roots.hpp"
 #include "eos_module/phases.hpp"
 #include "ep_module/compaction.hpp"
+#include "ep_module/coupled_kinetics.hpp"
+#include "ep_module/frame.hpp"
 #include "ep_module/heat_exchange.hpp"
 #include "ep_module/strength.hpp"
 
@@ -36,7 +38,6 @@ UpdateConstants update_constants(const Material& m) {
 namespace {
 
 using eos::Deviator5;
-using eos::MixtureIsv;
 using eos::MixturePoint;
 
 bool finite(const Deviator5& d) {
@@ -52,32 +53,6 @@ bool valid(const CellInput& in, const CeIsv& isv) {
          std::isfinite(in.p_old) && isv.c > 0.0 && isv.c < 1.0 && isv.theta > 0.0 &&
          isv.theta < 1.0 && std::isfinite(isv.chi) && finite(isv.e) && finite(isv.lambda) &&
          std::isfinite(isv.rho_old) && isv.rho_old > 0.0 && std::isfinite(isv.S_old);
-}
-
-/// The thermodynamic frame of the step: rho at n+1, S at n, the solid's elastic specific strain
-/// a = e_ij - theta lambda_ij (rho2 e2_ij = rho a) predicted at n+1; theta and chi are the
-/// unknowns.
-struct Frame {
-  const UpdateConstants& k;
-  const ModelLevels& levels;
-  double rho, S, dt, theta_old, chi_old;
-  Deviator5 a;
-  double c;
-  mutable double r_last = 0.0;  // the last trial's ln(T1/T2) root: the next trial's Newton start
-};
-
-/// Extra variables at trial (theta, chi) under the convention e1_ij = 0 (SPEC section 2):
-/// lambda = -a, e = (1 - theta) a.
-MixtureIsv trial_isv(const Frame& f, double theta, double chi) {
-  MixtureIsv isv;
-  isv.c = f.c;
-  isv.theta = theta;
-  isv.chi = chi;
-  for (int i = 0; i < 5; ++i) {
-    isv.lambda[i] = -f.a[i];
-    isv.e[i] = (1.0 - theta) * f.a[i];
-  }
-  return isv;
 }
 
 struct HeatStep {
@@ -103,14 +78,13 @@ Trial trial(const Frame& f, double theta) {
     return t;
   }
   const double r_n = std::log(at_old_chi.T1 / at_old_chi.T2);
-  const double kappa = 0.5 / (f.c * f.k.eos.gas.cv) + 0.5 / ((1.0 - f.c) * f.k.eos.solid.cv);
+  const double kappa = ratio_slope(f);
   double r = 0.0;  // kEquilibrium: T1 = T2
   if (f.levels.heat == HeatExchange::kKinetic) {
     const double beta = 2.0 * kappa * f.dt * heat_transfer_coefficient(f.k.heat, theta) / f.rho;
     const RatioSolve s = solve_temperature_ratio(r_n, beta, f.levels.solver.tolerance,
-                                                 f.levels.solver.max_iterations, f.r_last);
-    r = s.r;
-    f.r_last = r;
+                                                 f.levels.solver.max_iterations);
+    r = s.x;
     t.heat.iterations = s.iterations;
     t.heat.converged = s.converged;
   }
@@ -171,7 +145,8 @@ CompactionStep kinetic_compaction(const Frame& f, double theta0, bool& failed) {
     a = std::max(theta0, 0.0);
     if (a <= 0.0) a = 0.5 * f.theta_old;
     fa = G(a);
-    for (int i = 0; i < 200 && fa >= 0.0; ++i) fa = G(a *= 0.5);  // only when theta0 == 0
+    for (int i = 0; i < kMaxBracketSteps && fa >= 0.0; ++i)
+      fa = G(a *= 0.5);  // only when theta0 == 0
     b = f.theta_old;
     fb = g_old;
   } else {
@@ -179,7 +154,7 @@ CompactionStep kinetic_compaction(const Frame& f, double theta0, bool& failed) {
     fa = g_old;
     b = f.theta_old + 0.5 * (1.0 - f.theta_old);
     fb = G(b);
-    for (int i = 0; i < 200 && fb <= 0.0; ++i) fb = G(b = 1.0 - 0.5 * (1.0 - b));
+    for (int i = 0; i < kMaxBracketSteps && fb <= 0.0; ++i) fb = G(b = 1.0 - 0.5 * (1.0 - b));
   }
   out = refine(f, G, a, b, fa, fb);
   out.heat_iterations = heat_its;
@@ -209,7 +184,8 @@ CompactionStep equilibrium_compaction(const Frame& f, double theta0, bool& faile
     fb = p_old;
     a = std::max(theta0, 0.5 * f.theta_old);
     fa = Pi0(a);
-    for (int i = 0; i < 200 && fa > 0.0 && a > theta0; ++i) fa = Pi0(a = std::max(theta0, 0.5 * a));
+    for (int i = 0; i < kMaxBracketSteps && fa > 0.0 && a > theta0; ++i)
+      fa = Pi0(a = std::max(theta0, 0.5 * a));
     if (fa > 0.0) {  // stopped by theta0(p) before Pi0 vanished
       out.theta = a;
       out.heat_iterations = heat_its;
@@ -220,7 +196,7 @@ CompactionStep equilibrium_compaction(const Frame& f, double theta0, bool& faile
     fa = p_old;
     b = f.theta_old + 0.5 * (1.0 - f.theta_old);
     fb = Pi0(b);
-    for (int i = 0; i < 200 && fb < 0.0; ++i) fb = Pi0(b = 1.0 - 0.5 * (1.0 - b));
+    for (int i = 0; i < kMaxBracketSteps && fb < 0.0; ++i) fb = Pi0(b = 1.0 - 0.5 * (1.0 - b));
   }
   auto negated = [&](double theta) { return -Pi0(theta); };  // refine wants fa, fb of any sign
   const double Pi0_old = out.Pi0_old;
@@ -257,10 +233,10 @@ Returned returned_strain(const UpdateConstants& k, const ModelLevels& levels, co
   const RelaxationFit& fit = in.p_old < 0.0 ? k.strength.tension : k.strength.compression;
   const ReturnSolve r = stress_return(fit, k.strength.N0, k.strength.M, G2, out.s_trial, in.dt,
                                       levels.solver.tolerance, levels.solver.max_iterations);
-  out.s = r.s;
+  out.s = r.x;
   out.iterations = r.iterations;
   out.converged = r.converged;
-  const double scale = out.s_trial > 0.0 ? r.s / out.s_trial : 1.0;
+  const double scale = out.s_trial > 0.0 ? r.x / out.s_trial : 1.0;
   for (int i = 0; i < 5; ++i) out.a[i] = scale * a_trial[i];
   return out;
 }
@@ -300,18 +276,44 @@ CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, cons
     f.a = predicted.a;
   }
 
-  // 1-2. theta and chi at n+1 (VEREXD), each by its model level.
+  // 1-2. theta and chi at n+1 (VEREXD). The full model (kinetic compaction and kinetic heat
+  // exchange) by one Newton system in (theta, r); the other levels, and the full model when that
+  // Newton does not converge (counted in `fallbacks`), by the nested scalar solves: a bracketed
+  // solve in theta over the level's heat exchange at every trial theta.
   const double theta0 = theta0_of_pressure(k.compaction, in.p_old);
-  bool failed = false;
-  const CompactionStep cs = levels.compaction == Compaction::kKinetic
-                                ? kinetic_compaction(f, theta0, failed)
-                                : equilibrium_compaction(f, theta0, failed);
-  const Trial t = trial(f, cs.theta);
+  const bool full_kinetics = levels.coupled && levels.compaction == Compaction::kKinetic &&
+                             levels.heat == HeatExchange::kKinetic;
+  CompactionStep cs;
+  Trial t;
+  bool coupled = false;
+  if (full_kinetics) {
+    const CoupledSolve c = coupled_kinetics(f, theta0);
+    out.compaction_iterations = c.iterations;
+    out.heat_iterations = c.heat_iterations;
+    if (c.converged) {
+      coupled = true;
+      cs.theta = c.theta;
+      t.forces = c.forces;
+      t.heat.chi = c.chi;
+    } else {
+      out.fallbacks = 1;
+    }
+  }
+  if (!coupled) {
+    bool failed = false;
+    cs = levels.compaction == Compaction::kKinetic ? kinetic_compaction(f, theta0, failed)
+                                                   : equilibrium_compaction(f, theta0, failed);
+    t = trial(f, cs.theta);
+    out.compaction_iterations += cs.iterations;
+    out.heat_iterations += cs.heat_iterations + t.heat.iterations;
+    if (failed || !usable(t.forces)) {
+      out.status = UpdateStatus::kEosFailure;
+      return out;
+    }
+  }
   const MixturePoint m =
       eos::evaluate(k.eos, in.rho_new, isv.S_old, trial_isv(f, cs.theta, t.heat.chi));
-  out.compaction_iterations = cs.iterations;
-  out.heat_iterations = cs.heat_iterations + t.heat.iterations;
-  if (failed || !usable(t.forces) || !usable(m)) {
+  if (!usable(m)) {
     out.status = UpdateStatus::kEosFailure;
     return out;
   }

@@ -90,8 +90,8 @@ TEST(Update, BackwardEulerResidualsVanish) {
       stress_return(k.strength.compression, k.strength.N0, k.strength.M, G2_n, s_trial, dt,
                     levels.solver.tolerance, levels.solver.max_iterations);
   ASSERT_TRUE(ret.converged);
-  const double a11 = a_trial * ret.s / s_trial;
-  ASSERT_LT(ret.s, 0.5 * s_trial);  // plastic: the frame's strain is not the trial's
+  const double a11 = a_trial * ret.x / s_trial;
+  ASSERT_LT(ret.x, 0.5 * s_trial);  // plastic: the frame's strain is not the trial's
   eos::MixtureIsv e = eos_isv(isv);
   e.e = {(1 - isv.theta) * a11, (1 - isv.theta) * -0.5 * a11, 0, 0, 0};
   e.lambda = {-a11, 0.5 * a11, 0, 0, 0};
@@ -188,10 +188,10 @@ TEST(Update, StressReturnSatisfiesTheImplicitEquation) {
                                           s_trial, dt, 1e-14, 100);
       ASSERT_TRUE(r.converged) << s_trial << " " << dt;
       const double dt_tau = std::exp(
-          log_dt_over_tau(k.strength.compression, k.strength.N0, k.strength.M, G, r.s, dt));
-      EXPECT_NEAR(r.s * (1 + dt_tau), s_trial, 1e-12 * s_trial) << s_trial << " " << dt;
-      EXPECT_LE(r.s, s_trial);
-      EXPECT_GT(r.s, 0.0);
+          log_dt_over_tau(k.strength.compression, k.strength.N0, k.strength.M, G, r.x, dt));
+      EXPECT_NEAR(r.x * (1 + dt_tau), s_trial, 1e-12 * s_trial) << s_trial << " " << dt;
+      EXPECT_LE(r.x, s_trial);
+      EXPECT_GT(r.x, 0.0);
     }
   }
 }
@@ -203,12 +203,12 @@ TEST(Update, TemperatureRatioRootFromAnyStart) {
     for (double beta : {1e-8, 1e-2, 1.0, 1e3, 1e9}) {
       const RatioSolve cold = solve_temperature_ratio(r_n, beta, 1e-14, 100);
       ASSERT_TRUE(cold.converged) << r_n << " " << beta;
-      const double slope = 1.0 + beta * std::cosh(cold.r);  // the residual of an error dr
-      EXPECT_NEAR(cold.r + beta * std::sinh(cold.r), r_n, 1e-14 * slope + 1e-15 * std::abs(r_n));
+      const double slope = 1.0 + beta * std::cosh(cold.x);  // the residual of an error dr
+      EXPECT_NEAR(cold.x + beta * std::sinh(cold.x), r_n, 1e-14 * slope + 1e-15 * std::abs(r_n));
       for (double f : {-1.0, 0.0, 0.01, 0.5, 0.999, 1.001, 2.0, 1e3}) {
-        const RatioSolve warm = solve_temperature_ratio(r_n, beta, 1e-14, 100, f * cold.r);
+        const RatioSolve warm = solve_temperature_ratio(r_n, beta, 1e-14, 100, f * cold.x);
         ASSERT_TRUE(warm.converged) << r_n << " " << beta << " " << f;
-        EXPECT_NEAR(warm.r, cold.r, 1e-13 * std::max(1.0, std::abs(cold.r)))
+        EXPECT_NEAR(warm.x, cold.x, 1e-13 * std::max(1.0, std::abs(cold.x)))
             << r_n << " " << beta << " " << f;
         EXPECT_LE(warm.iterations, cold.iterations + 1) << r_n << " " << beta << " " << f;
       }

@@ -1,0 +1,41 @@
+// The thermodynamic frame of one cell's kinetic step (SPEC section 3): rho at n+1, S at n and
+// the solid's elastic specific strain a = e_ij - theta lambda_ij (rho2 e2_ij = rho a_ij)
+// predicted at n+1; theta and chi are the unknowns. Everything a trial evaluation reads, and
+// nothing it writes: every trial is a pure function of the frame and its arguments.
+#pragma once
+
+#include "eos_module/deviator.hpp"
+#include "eos_module/mixture.hpp"
+#include "ep_module/model_levels.hpp"
+#include "ep_module/update.hpp"
+
+namespace ver {
+
+struct Frame {
+  const UpdateConstants& k;
+  const ModelLevels& levels;
+  double rho, S, dt, theta_old, chi_old;
+  eos::Deviator5 a;
+  double c;
+};
+
+/// Extra variables at trial (theta, chi) under the convention e1_ij = 0 (SPEC section 2):
+/// lambda = -a, e = (1 - theta) a.
+inline eos::MixtureIsv trial_isv(const Frame& f, double theta, double chi) {
+  eos::MixtureIsv isv;
+  isv.c = f.c;
+  isv.theta = theta;
+  isv.chi = chi;
+  for (int i = 0; i < 5; ++i) {
+    isv.lambda[i] = -f.a[i];
+    isv.e[i] = (1.0 - theta) * f.a[i];
+  }
+  return isv;
+}
+
+/// kappa = dr/dchi at fixed rho, S and theta, r = ln(T1/T2) (heat_exchange.hpp).
+inline double ratio_slope(const Frame& f) {
+  return 0.5 / (f.c * f.k.eos.gas.cv) + 0.5 / ((1.0 - f.c) * f.k.eos.solid.cv);
+}
+
+}  // namespace ver

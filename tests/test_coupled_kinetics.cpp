@@ -1,0 +1,148 @@
+// The coupled Newton of the full model's kinetics (ep_module/coupled_kinetics.hpp): its
+// Jacobian against central differences of its residual, and its root against the nested solve.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "ep_module/coupled_kinetics.hpp"
+#include "ep_module/update.hpp"
+
+namespace ver {
+namespace {
+
+struct Cell {
+  CellInput in;
+  CeIsv isv;
+};
+
+/// Shocked sand cells as in bench_update: theta from 0.85 down to 0.01, gas up to 1e6 K,
+/// compressive steps of up to 5 % over dt = 10 ns.
+std::vector<Cell> shocked_cells(const Material& m, int n, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Cell> out;
+  for (int i = 0; i < n; ++i) {
+    Cell c;
+    c.isv.c = m.dc.c_init;
+    c.isv.theta = std::exp(std::log(0.01) + u(gen) * std::log(m.dc.theta_init / 0.01));
+    c.isv.rho_old = m.input[Key::RHO] * (1.0 - m.dc.theta_init) / (1.0 - c.isv.theta);
+    const double S1 = 8.0 * m.dc.cvg * u(gen), S2 = m.input[Key::CVS] * u(gen);
+    c.isv.S_old = c.isv.c * S1 + (1.0 - c.isv.c) * S2;
+    c.isv.chi = c.isv.c * S1 - (1.0 - c.isv.c) * S2;
+    const double lambda = 2e-3 * (u(gen) - 0.5);
+    c.isv.lambda = {lambda, -0.5 * lambda, 0.0, 0.0, 0.0};
+    for (int j = 0; j < 5; ++j) c.isv.e[j] = -(1.0 - c.isv.theta) * c.isv.lambda[j];
+    c.in.dt = std::pow(10.0, -5.0 + 3.0 * u(gen));
+    c.in.rho_new = c.isv.rho_old * (1.0 + 0.05 * u(gen));
+    c.in.D = {-std::log(c.in.rho_new / c.isv.rho_old) / c.in.dt, 0, 0, 0, 0, 0};
+    c.in.p_old = 3.0 * u(gen);
+    out.push_back(c);
+  }
+  return out;
+}
+
+Material sand() {
+  MaterialResult r = load_material(VER_DATA_DIR "/VP_data", "SAND");
+  EXPECT_TRUE(r.material.has_value()) << format_all(r.errors);
+  return *r.material;
+}
+
+TEST(CoupledKinetics, JacobianMatchesCentralDifferences) {
+  const Material m = sand();
+  const UpdateConstants k = update_constants(m);
+  const ModelLevels levels;
+  int checked = 0;
+  for (const Cell& c : shocked_cells(m, 200, 7)) {
+    Frame f{k, levels, c.in.rho_new, c.isv.S_old, c.in.dt, c.isv.theta, c.isv.chi, {}, c.isv.c};
+    for (int i = 0; i < 5; ++i) f.a[i] = c.isv.e[i] - c.isv.theta * c.isv.lambda[i];
+    const double theta0 = theta0_of_pressure(k.compaction, c.in.p_old);
+    // a point away from the start, and away from the kink of psi0 at theta0
+    const double theta = 0.97 * c.isv.theta;
+    if (std::abs(theta - theta0) < 1e-3 * theta) continue;
+    const KineticResidual x0 = kinetic_residual(f, theta0, theta, 0.0);
+    ASSERT_TRUE(x0.valid);
+    const double r = 0.5 * x0.r_n;
+    const KineticResidual x = kinetic_residual(f, theta0, theta, r);
+    ASSERT_TRUE(x.valid);
+    const double h[2] = {1e-6 * std::min(theta, 1.0 - theta), 1e-6 * std::max(1.0, std::abs(r))};
+    for (int j = 0; j < 2; ++j) {
+      const KineticResidual p =
+          kinetic_residual(f, theta0, theta + (j == 0 ? h[0] : 0.0), r + (j == 1 ? h[1] : 0.0));
+      const KineticResidual q =
+          kinetic_residual(f, theta0, theta - (j == 0 ? h[0] : 0.0), r - (j == 1 ? h[1] : 0.0));
+      ASSERT_TRUE(p.valid && q.valid);
+      for (int i = 0; i < 2; ++i) {
+        const double fd = (p.F[i] - q.F[i]) / (2.0 * h[j]);
+        const double an = x.J[2 * i + j];
+        // scale: the row's largest entry (a derivative may vanish where the other does not)
+        const double scale = std::max(std::abs(x.J[2 * i]), std::abs(x.J[2 * i + 1]));
+        EXPECT_NEAR(an, fd, 1e-6 * scale) << "dF" << i + 1 << "/d" << (j == 0 ? "theta" : "r")
+                                          << " at theta " << theta << " r " << r;
+      }
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 150);
+}
+
+TEST(CoupledKinetics, SameRootAsTheNestedSolve) {
+  const Material m = sand();
+  const UpdateConstants k = update_constants(m);
+  ModelLevels coupled, nested;
+  nested.coupled = false;
+  int fallbacks = 0, moved = 0, other_root = 0;
+  for (const Cell& c : shocked_cells(m, 4000, 11)) {
+    CeIsv a = c.isv, b = c.isv;
+    const CellResult ra = update_cell(k, coupled, c.in, a);
+    const CellResult rb = update_cell(k, nested, c.in, b);
+    ASSERT_EQ(ra.status, UpdateStatus::kOk) << describe(ra.status);
+    ASSERT_EQ(rb.status, UpdateStatus::kOk) << describe(rb.status);
+    EXPECT_EQ(rb.fallbacks, 0);
+    fallbacks += ra.fallbacks;
+    moved += std::abs(c.isv.theta - a.theta) > 1e-6 * c.isv.theta;
+    if (std::abs(a.theta - b.theta) > 1e-9 * c.isv.theta) {
+      // G(theta) has several roots in the nested solve's bracket (a gas far hotter than the
+      // solid pushing the pores open by tens of per cent in one long step): Brent may take any
+      // of them, the coupled Newton from theta_n takes the one next to theta_n.
+      EXPECT_LT(std::abs(a.theta - c.isv.theta), std::abs(b.theta - c.isv.theta));
+      EXPECT_GT(c.in.dt, 1e-4) << "theta_n " << c.isv.theta;
+      ++other_root;
+      continue;
+    }
+    // both within the solver tolerance (1e-13 min(theta, 1-theta)) of one root
+    EXPECT_NEAR(a.theta, b.theta, 1e-12 * c.isv.theta);
+    const double chi_scale = std::abs(c.isv.chi) + std::abs(c.isv.S_old);
+    EXPECT_NEAR(a.chi, b.chi, 1e-11 * chi_scale);
+    EXPECT_NEAR(ra.entropy_production, rb.entropy_production,
+                1e-9 * std::abs(rb.entropy_production) + 1e-15 * chi_scale);
+    EXPECT_NEAR(ra.s[0], rb.s[0], 1e-10 * std::abs(rb.s[0]) + 1e-14);
+  }
+  EXPECT_EQ(fallbacks, 0);
+  EXPECT_LT(other_root, 40);  // 1 % of the cells
+  EXPECT_GT(moved, 2000);     // half the cells compact or open by 1e-6 or more: 2128 measured
+}
+
+TEST(CoupledKinetics, FewIterationsFromTheStateAtN) {
+  const Material m = sand();
+  const UpdateConstants k = update_constants(m);
+  const ModelLevels levels;
+  int total = 0, worst = 0, n = 0;
+  for (Cell c : shocked_cells(m, 2000, 5)) {
+    c.in.dt = 1e-4;  // a host's shocked-cell step, 1 ns
+    c.in.D = {-std::log(c.in.rho_new / c.isv.rho_old) / c.in.dt, 0, 0, 0, 0, 0};
+    const CellResult r = update_cell(k, levels, c.in, c.isv);
+    ASSERT_EQ(r.status, UpdateStatus::kOk);
+    EXPECT_EQ(r.fallbacks, 0);
+    total += r.compaction_iterations;
+    worst = std::max(worst, r.compaction_iterations);
+    ++n;
+  }
+  EXPECT_LT(static_cast<double>(total) / n, 3.0);  // quadratic convergence: 2.2 measured
+  EXPECT_LE(worst, 8);
+}
+
+}  // namespace
+}  // namespace ver
