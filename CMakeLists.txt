@@ -59,6 +59,16 @@ set_target_properties(ver_static PROPERTIES OUTPUT_NAME ver)
 ver_set_sanitizers(ver_objects)
 add_library(ver::ver ALIAS ver)
 add_library(ver::ver_static ALIAS ver_static)
+# ver_version: the version and git commit embedded at build time (driver_stub/version.hpp)
+set(VER_VERSION_CPP "${PROJECT_BINARY_DIR}/generated/ver_version.cpp")
+add_custom_target(ver_version_source
+  COMMAND ${CMAKE_COMMAND} -DVERSION=${PROJECT_VERSION} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DOUT=${VER_VERSION_CPP} -P ${PROJECT_SOURCE_DIR}/cmake/VerVersion.cmake
+  BYPRODUCTS ${VER_VERSION_CPP} COMMENT "Embedding the version and git commit" VERBATIM)
+add_library(ver_version STATIC ${VER_VERSION_CPP})
+add_dependencies(ver_version ver_version_source)
+target_include_directories(ver_version PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+ver_set_sanitizers(ver_version)
 add_subdirectory(driver_stub/point)  # ver_point: the material-point driver of `ver point`
 add_subdirectory(driver_stub/hydro)  # ver_hydro: the mock host hydrocode of `ver run`
 
@@ -68,7 +78,7 @@ if(VER_BUILD_CLI)
   file(GLOB cli_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/driver_stub/cli/*.cpp")
   add_executable(ver_cli ${cli_sources})
   set_target_properties(ver_cli PROPERTIES OUTPUT_NAME ver)
-  target_link_libraries(ver_cli PRIVATE ver_static ver_point ver_hydro CLI11::CLI11)
+  target_link_libraries(ver_cli PRIVATE ver_static ver_point ver_hydro ver_version CLI11::CLI11)
   ver_set_warnings(ver_cli)
   ver_set_sanitizers(ver_cli)
   install(TARGETS ver_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

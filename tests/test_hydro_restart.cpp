@@ -72,7 +72,10 @@ void expect_same_run(const ver::hydro::Hydro& h1, const fs::path& a, const ver::
   for (const auto& entry : fs::directory_iterator(a)) {
     const std::string name = entry.path().filename().string();
     if (name.rfind("profile_", 0) == 0 || name.rfind("tracer_", 0) == 0) {
-      EXPECT_EQ(slurp(entry.path()), slurp(b / name)) << name;
+      EXPECT_EQ(ver::test::first_line(slurp(entry.path())), ver::test::first_line(slurp(b / name)))
+          << name;
+      EXPECT_EQ(ver::test::data_lines(slurp(entry.path())), ver::test::data_lines(slurp(b / name)))
+          << name;
       ++profiles;
     }
   }

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -89,15 +90,29 @@ inline std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-/// A summary.json's text without the lines that depend on the wall clock.
+/// A summary.json's text without the entries that depend on the wall clock or name the run
+/// (run_id, provenance, the resolved deck: a resumed or threaded run is the same physics).
 inline std::string without_clock(const std::string& text) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return "not a JSON object: " + text;
+  for (const char* key :
+       {"wall_time_s", "cycles_per_second", "run_id", "provenance", "deck_resolved"})
+    j.erase(key);
+  return j.dump(2);
+}
+
+/// A CSV's text without its '#' comment lines (the provenance head): the data and the header.
+inline std::string data_lines(const std::string& text) {
   std::istringstream in(text);
   std::string line, out;
   while (std::getline(in, line))
-    if (line.find("wall_time_s") == std::string::npos &&
-        line.find("cycles_per_second") == std::string::npos)
-      out += line + "\n";
+    if (line.empty() || line[0] != '#') out += line + "\n";
   return out;
+}
+
+/// The first line of a CSV (profiles: "# t = ..., cycle N; units ...").
+inline std::string first_line(const std::string& text) {
+  return text.substr(0, text.find('\n'));
 }
 
 /// The two arrays hold the same doubles bit for bit.

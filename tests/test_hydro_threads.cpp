@@ -75,7 +75,9 @@ TEST_P(Threads, TwoThreadsGiveTheOneThreadRunBitForBit) {
   EXPECT_EQ(a.counters.newton_iterations, b.counters.newton_iterations);
   EXPECT_EQ(a.counters.retries, b.counters.retries);
   for (const auto& name : {"profile_0000.csv", "profile_0001.csv", "profile_0003.csv"})
-    EXPECT_EQ(slurp(one.dir / name), slurp(two.dir / name)) << name;
+    EXPECT_EQ(ver::test::data_lines(slurp(one.dir / name)),
+              ver::test::data_lines(slurp(two.dir / name)))
+        << name;
   EXPECT_EQ(without_clock(slurp(one.dir / "summary.json")),
             without_clock(slurp(two.dir / "summary.json")));
   // timing.json names the threads and counts the VERDRV cells of every cycle

@@ -15,7 +15,6 @@ pxx = p - s_xx (the quantity of the momentum jump) and the mean pressure p (core
 layer-mean density, the core's peak density, up and Us, each with its uncertainty, and the
 Rankine-Hugoniot density and stress. A run without a state is skipped with the extractor's reason.
 """
-import csv
 import glob
 import json
 import os
@@ -28,16 +27,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from run_folder import checked_profiles, read_profile  # noqa: E402
+
 GPA = 1e10  # dyn/cm2
-
-
-def read_profile(path):
-    with open(path) as f:
-        head = f.readline()
-        t = float(re.search(r"t = ([^ ]+) s", head).group(1))
-        rows = list(csv.DictReader(f))
-    cols = {k: [float(r[k]) for r in rows] for k in rows[0]}
-    return t, cols
 
 
 def velocity_of(name):
@@ -129,7 +122,7 @@ def summary_line(label, rows):
 def runs(series, mode):
     out = []
     for d in sorted(glob.glob(os.path.join(series, mode, "plate_*kms"))):
-        profiles = sorted(glob.glob(os.path.join(d, "profile_*.csv")))
+        profiles = checked_profiles(d) if glob.glob(os.path.join(d, "profile_*.csv")) else []
         if profiles:
             out.append((velocity_of(os.path.basename(d)), d, profiles))
     return sorted(out)
@@ -195,7 +188,8 @@ def plot_comparison(series):
     fig, axes = plt.subplots(2, 1, figsize=(7.0, 6.0), sharex=True)
     found = False
     for mode, name, label in cases:
-        profiles = sorted(glob.glob(os.path.join(series, mode, name, "profile_*.csv")))
+        run_dir = os.path.join(series, mode, name)
+        profiles = checked_profiles(run_dir) if os.path.isdir(run_dir) else []
         if not profiles:
             continue
         found = True

@@ -94,8 +94,8 @@ def write_deck(cfg, cfg_dir, out_dir, run):
 def timed_run(ver, deck, run_dir):
     """One `ver run`; its wall time (timing.json) and the child's CPU time (user + sys)."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    p = subprocess.run([ver, "run", deck, "--out", run_dir, "--quiet"], capture_output=True,
-                       text=True)
+    p = subprocess.run([ver, "run", deck, "--out", run_dir, "--quiet", "--force"],
+                       capture_output=True, text=True)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if p.returncode != 0:
         raise SystemExit(f"study: ver run {deck} failed ({p.returncode}): {p.stderr.strip()}")

@@ -135,7 +135,7 @@ int run_point(const GlobalOptions& global, const PointOptions& o) {
   std::ofstream file;
   if (!o.output.empty()) {
     file.open(o.output);
-    if (!file) throw UsageError(fmt::format("--output: cannot write '{}'", o.output));
+    if (!file) throw OutputError(fmt::format("ver point: --output: cannot write '{}'", o.output));
   }
   std::ostream& out = o.output.empty() ? std::cout : file;
   point::CsvWriter csv(out);
@@ -151,7 +151,7 @@ int run_point(const GlobalOptions& global, const PointOptions& o) {
 
   if (!o.summary.empty()) {
     std::ofstream json(o.summary);
-    if (!json) throw UsageError(fmt::format("--summary: cannot write '{}'", o.summary));
+    if (!json) throw OutputError(fmt::format("ver point: --summary: cannot write '{}'", o.summary));
     json << point::summary_json(summary);
   }
   if (!o.quiet || !summary.run.ok) fmt::print(stderr, "{}", point::summary_text(summary));

@@ -1,8 +1,10 @@
 // ver run DECK: the mock host hydrocode on a CTH-like deck (docs/host.md): profiles, tracer
-// histories, restart dumps and a JSON summary in --out DIR.
+// histories, restart dumps, the resolved deck and a JSON summary in --out DIR. SIGINT and
+// SIGTERM end the run after the current cycle with a restart dump (exit code 5).
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -14,12 +16,33 @@
 #include "driver_stub/hydro/progress.hpp"
 #include "driver_stub/hydro/restart.hpp"
 #include "driver_stub/hydro/run.hpp"
+#include "driver_stub/hydro/run_folder.hpp"
+#include "driver_stub/version.hpp"
 
 namespace ver::cli {
 
 namespace {
 
 namespace fs = std::filesystem;
+
+// The one mutable global of the tool: written only by the signal handler (async-signal-safe),
+// read by the run loop after each cycle.
+volatile std::sig_atomic_t g_interrupt = 0;
+
+extern "C" void on_interrupt(int signal) {
+  g_interrupt = signal;
+}
+
+/// SIGINT and SIGTERM set g_interrupt once; the handler is reset to the default, so a second
+/// signal ends the process at once.
+void catch_interrupts() {
+  struct sigaction action {};
+  action.sa_handler = on_interrupt;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
 
 struct RunCliOptions {
   std::string deck;
@@ -28,6 +51,7 @@ struct RunCliOptions {
   long stop_cycle = 0;
   bool quiet = false;
   bool no_bar = false;
+  bool force = false;
   std::string mode;
   int cells = 0;
   int threads = 0;
@@ -56,13 +80,14 @@ std::string vp_file(const GlobalOptions& global, const hydro::Deck& deck) {
 
 int run_run(const GlobalOptions& global, const RunCliOptions& o) {
   hydro::Hydro h;
+  std::string vp;
   try {
     hydro::Deck deck = hydro::read_deck(o.deck);
     std::optional<hydro::Mode> mode;
     if (o.mode == "lagrangian") mode = hydro::Mode::kLagrangian;
     if (o.mode == "eulerian") mode = hydro::Mode::kEulerian;
     if (mode || o.cells > 0) hydro::override_deck(deck, mode, o.cells);
-    const std::string vp = vp_file(global, deck);
+    vp = vp_file(global, deck);
     h = hydro::make_hydro(std::move(deck), vp);
     if (o.threads > 0) hydro::use_threads(h, o.threads);
   } catch (const hydro::DeckError& e) {
@@ -73,19 +98,33 @@ int run_run(const GlobalOptions& global, const RunCliOptions& o) {
                                   : fs::path(o.out);
   options.resume = o.resume;
   options.stop_cycle = o.stop_cycle;
+  options.force = o.force;
   options.log = o.quiet ? nullptr : stdout;
   options.progress_bar = !o.quiet && !o.no_bar && hydro::stdout_is_terminal();
+  options.provenance.version = std::string(build_version());
+  options.provenance.commit = std::string(build_commit());
+  options.provenance.command_line = global.command_line;
+  options.provenance.vp_data = vp;
+  options.interrupt = &g_interrupt;
+  catch_interrupts();
   hydro::RunOutcome outcome;
   try {
     outcome = hydro::run_deck(h, options);
   } catch (const hydro::DumpError& e) {
     throw InputError(fmt::format("ver run: {}", e.what()));
+  } catch (const hydro::RunFolderError& e) {
+    throw OutputError(fmt::format("ver run: {}", e.what()));
   } catch (const std::runtime_error& e) {
-    throw InputError(fmt::format("ver run: {}", e.what()));
+    throw OutputError(fmt::format("ver run: {}", e.what()));
   }
   if (outcome.failed) {
     fmt::print(stderr, "ver run: {}\n", outcome.message);
     return kExitFailed;
+  }
+  if (outcome.interrupted) {
+    fmt::print(stderr, "ver run: interrupted by signal {}; resume with --resume {}\n",
+               static_cast<int>(g_interrupt), outcome.dump.string());
+    return kExitInterrupted;
   }
   return kExitOk;
 }
@@ -96,11 +135,15 @@ Command add_run_command(CLI::App& app, const GlobalOptions& global) {
   auto options = std::make_shared<RunCliOptions>();
   CLI::App* sub = app.add_subcommand(
       "run", "run the mock host hydrocode on a CTH-like deck (docs/host.md; host units cgs, eV)");
+  sub->fallthrough();  // --vp-data after the subcommand too
   sub->add_option("deck", options->deck, "the input deck")->required();
   sub->add_option("--out", options->out,
                   "output directory (default out/run_<deck name>): profile_NNNN.csv, "
-                  "tracer_NN.csv, restart_NNNNNNNN.dump, summary.json");
+                  "tracer_NN.csv, restart_NNNNNNNN.dump, summary.json, deck_resolved.in; a "
+                  "folder holding another run's files is refused (see --force, --resume)");
   sub->add_option("--resume", options->resume, "continue from a restart dump of this deck");
+  sub->add_flag("--force", options->force,
+                "delete another run's files in the --out folder before running");
   sub->add_option("--stop-cycle", options->stop_cycle,
                   "stop after this cycle and write a restart dump")
       ->check(CLI::PositiveNumber);

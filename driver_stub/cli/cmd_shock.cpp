@@ -10,6 +10,7 @@
 
 #include "driver_stub/cli/commands.hpp"
 #include "driver_stub/cli/json.hpp"
+#include "driver_stub/hydro/run_folder.hpp"
 #include "driver_stub/hydro/shock_state.hpp"
 
 namespace ver::cli {
@@ -31,11 +32,31 @@ void uncertain(JsonWriter& j, std::string_view key, const hydro::Uncertain& v, d
   j.end();
 }
 
+/// What to change in the run when no shock state was found (from the reason's wording).
+std::string hint(const std::string& reason) {
+  const auto has = [&](const char* words) { return reason.find(words) != std::string::npos; };
+  if (has("fewer than 8 cells") || has("thinner than 4 cells") || has("no pure cell"))
+    return "refine the mesh (ver run --cells with about twice the cells) so that the shocked "
+           "layer spans more cells";
+  if (has("not shocked")) return "lower --p-floor, or run longer (a later tstop)";
+  if (has("no pressure front")) return "run longer (a later tstop) so that the shock enters";
+  if (has("reached the end"))
+    return "end the run earlier (tstop) or write profiles more often (control edit = ...) so "
+           "that a profile sees the front inside the material";
+  if (has("needs two") || has("same time"))
+    return "write profiles more often (control edit = a smaller interval)";
+  if (has("absent")) return "name the target material with --material";
+  return "";
+}
+
 int run_shock(const ShockCliOptions& o) {
   std::string material = o.material;
   std::vector<hydro::MaterialProfile> profiles;
   try {
+    hydro::checked_profiles(o.run_dir);
     profiles = hydro::read_profiles(o.run_dir, material);
+  } catch (const hydro::RunFolderError& e) {
+    throw InputError(fmt::format("ver shock: {}", e.what()));
   } catch (const std::runtime_error& e) {
     throw InputError(fmt::format("ver shock: {}", e.what()));
   }
@@ -45,6 +66,7 @@ int run_shock(const ShockCliOptions& o) {
   j.string("material", material);
   j.integer("profiles_read", static_cast<long long>(profiles.size()));
   j.string("status", s.ok ? "ok" : "no shock state: " + s.reason);
+  if (!s.ok && !hint(s.reason).empty()) j.string("hint", hint(s.reason));
   if (s.ok) {
     const hydro::ShockedLayer& l = s.layer;
     j.number("t_s", s.t);
@@ -68,6 +90,9 @@ int run_shock(const ShockCliOptions& o) {
     j.end();
   }
   fmt::print("{}", j.finish());
+  if (!s.ok)
+    fmt::print(stderr, "ver shock: no shock state: {}{}\n", s.reason,
+               hint(s.reason).empty() ? "" : "; " + hint(s.reason));
   return s.ok ? kExitOk : kExitFailed;
 }
 
@@ -79,6 +104,7 @@ Command add_shock_command(CLI::App& app, const GlobalOptions&) {
       "shock",
       "the behind-shock state (p, rho, up, Us with uncertainties) of a `ver run` directory's "
       "target material, as JSON (docs/performance.md)");
+  sub->fallthrough();  // --vp-data after the subcommand too (accepted, not needed)
   sub->add_option("run_dir", options->run_dir, "a `ver run --out` directory")->required();
   sub->add_option("--material", options->material,
                   "the target material's name (default: the VER material)");

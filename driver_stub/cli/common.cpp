@@ -51,6 +51,20 @@ LoadedMaterial load(const GlobalOptions& global, std::string_view name,
   return {file, std::move(*result.material)};
 }
 
+std::string joined_command_line(int argc, char** argv) {
+  std::string out;
+  for (int i = 0; i < argc; ++i) {
+    std::string word(argv[i]);
+    if (word.empty() || word.find_first_of(" \t'\"\\$`*?;&|<>()") != std::string::npos) {
+      std::string quoted = "'";
+      for (const char ch : word) quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+      word = quoted + "'";
+    }
+    out += (i > 0 ? " " : "") + word;
+  }
+  return out;
+}
+
 std::string_view status_name(eos::EosStatus status) {
   return eos::name(status);
 }

@@ -9,6 +9,7 @@
 
 #include "driver_stub/cli/commands.hpp"
 #include "driver_stub/cli/common.hpp"
+#include "driver_stub/version.hpp"
 
 namespace {
 
@@ -19,9 +20,14 @@ int run(int argc, char** argv) {
       "model (model units: cm, g, 10 us, K; GPa, km/s, kJ/g)",
       "ver"};
   GlobalOptions global;
+  global.command_line = joined_command_line(argc, argv);
   app.add_option("--vp-data", global.vp_data,
                  "VP_data file with the material constants (default: $VER_VP_DATA, else "
                  "./data/VP_data, else <prefix>/share/ver/VP_data)");
+  app.set_version_flag("--version",
+                       fmt::format("ver {} (commit {})", ver::build_version(), ver::build_commit()),
+                       "print the version and the git commit of the build, then exit");
+  app.footer(kExitCodesHelp);
   app.require_subcommand(1);
   const std::vector<Command> commands{
       add_params_command(app, global),   add_eos_command(app, global),
@@ -65,6 +71,9 @@ int run(int argc, char** argv) {
   } catch (const InputError& e) {
     fmt::print(stderr, "{}\n", e.what());
     return kExitInput;
+  } catch (const OutputError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return kExitOutput;
   }
   return kExitUsage;
 }
@@ -79,5 +88,5 @@ int main(int argc, char** argv) {
   } catch (...) {
     fmt::print(stderr, "ver: internal error: unknown exception\n");
   }
-  return ver::cli::kExitInput;
+  return ver::cli::kExitInternal;
 }

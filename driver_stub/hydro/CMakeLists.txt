@@ -5,6 +5,7 @@
 file(GLOB hydro_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_library(ver_hydro STATIC ${hydro_sources})
 find_package(Threads REQUIRED)
-target_link_libraries(ver_hydro PUBLIC ver_static Threads::Threads)
+find_package(nlohmann_json 3 REQUIRED)  # summary.json, run folders (Debian nlohmann-json3-dev)
+target_link_libraries(ver_hydro PUBLIC ver_static Threads::Threads nlohmann_json::nlohmann_json)
 ver_set_warnings(ver_hydro)
 ver_set_sanitizers(ver_hydro)

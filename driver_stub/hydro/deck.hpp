@@ -4,6 +4,7 @@
 
 #include <limits>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,8 +29,9 @@ struct Control {
   int block = 256;         // NBLK: largest block of cells per hook call
   int threads = 1;         // threads running a hook call's blocks (results independent of it)
   EnergyForm energy = EnergyForm::kCentred;
-  int retries = 6;        // step cuts by 4 before a failing cycle stops the run
-  double vf_min = 1e-10;  // Eulerian: smaller volume fractions are removed (and counted)
+  int retries = 6;              // step cuts by 4 before a failing cycle stops the run
+  double vf_min = 1e-10;        // Eulerian: smaller volume fractions are removed (and counted)
+  std::set<std::string> given;  // the keys the deck set (the others are defaulted)
 };
 
 struct Mesh {
@@ -80,6 +82,7 @@ struct EosEntry {
   IdealGasParams gas;
   VeParams ve;
   PAlphaParams palpha;
+  std::set<std::string> given;  // the KEY = VALUE keys of the line
 };
 
 /// Steinberg-Guinan strength (Steinberg 1996), host units.
@@ -113,6 +116,7 @@ struct EpEntry {
   SteinbergGuinanParams sg;
   VonMisesParams vm;
   std::vector<std::pair<std::string, double>> overrides;  // VER: UI keys set by the deck
+  std::set<std::string> given;                            // SG, VM: the keys of the line
 };
 
 /// The thermodynamic state of an insert or of an inflow: density with exactly one of
@@ -144,6 +148,7 @@ struct Boundary {
 struct Edit {
   std::vector<double> times;  // s, extra profile edits
   long restart_cycles = 0;    // a restart dump every N cycles (0: none)
+  long restart_keep = 0;      // `restart N keep K`: only the K newest dumps kept (0: all)
 };
 
 struct TracerSpec {

@@ -13,7 +13,12 @@ class DeckError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// "FILE:LINE: keyword 'KEY': MESSAGE" (LINE omitted when 0, the keyword part when empty).
+/// `bytes` with every byte outside printable ASCII written as \xHH (a binary deck's bytes in a
+/// message; a NUL no longer cuts the message).
+std::string escaped(std::string_view bytes);
+
+/// "FILE:LINE: keyword 'KEY': MESSAGE" (LINE omitted when 0, the keyword part when empty);
+/// control characters of the keyword and the message escaped.
 [[noreturn]] void deck_fail(std::string_view file, int line, std::string_view keyword,
                             std::string_view message);
 

@@ -2,6 +2,8 @@
 #include <fmt/format.h>
 
 #include <cctype>
+#include <set>
+#include <string>
 
 #include "driver_stub/hydro/deck_blocks.hpp"
 #include "driver_stub/hydro/deck_error.hpp"
@@ -27,9 +29,10 @@ int material_number(Cursor& in, std::string_view file, const Token& first) {
   return static_cast<int>(*n);
 }
 
-void parse_mgrun(Cursor& in, MieGruneisenParams& mg) {
+void parse_mgrun(Cursor& in, MieGruneisenParams& mg, std::set<std::string>& given) {
   while (!in.done()) {
     const Token& key = in.next();
+    in.once(key, given, "this line");
     if (key.lower == "r0") {
       mg.rho0 = in.number(key, kPositive);
     } else if (key.lower == "cs") {
@@ -48,9 +51,10 @@ void parse_mgrun(Cursor& in, MieGruneisenParams& mg) {
   }
 }
 
-void parse_ideal(Cursor& in, IdealGasParams& gas) {
+void parse_ideal(Cursor& in, IdealGasParams& gas, std::set<std::string>& given) {
   while (!in.done()) {
     const Token& key = in.next();
+    in.once(key, given, "this line");
     if (key.lower == "gamma") {
       gas.gamma = in.number(key, {1.0, 5.0, true, false});
     } else if (key.lower == "cv") {
@@ -61,10 +65,12 @@ void parse_ideal(Cursor& in, IdealGasParams& gas) {
   }
 }
 
-void parse_ve(Cursor& in, std::string_view file, const Token& model, VeParams& ve) {
+void parse_ve(Cursor& in, std::string_view file, const Token& model, VeParams& ve,
+              std::set<std::string>& given) {
   bool r0 = false, t0 = false, cv = false;
   while (!in.done()) {
     const Token& key = in.next();
+    in.once(key, given, "this line");
     if (key.lower == "r0") {
       ve.r0 = in.number(key, kPositive);
       r0 = true;
@@ -89,10 +95,12 @@ void parse_ve(Cursor& in, std::string_view file, const Token& model, VeParams& v
 }
 
 /// mat<N> palpha ROW [R0= PE= PS= N= CE=]; PE, PS, CE required.
-void parse_palpha(Cursor& in, std::string_view file, const Token& model, PAlphaParams& pa) {
+void parse_palpha(Cursor& in, std::string_view file, const Token& model, PAlphaParams& pa,
+                  std::set<std::string>& given) {
   bool pe = false, ps = false, ce = false;
   while (!in.done()) {
     const Token& key = in.next();
+    in.once(key, given, "this line");
     if (key.lower == "r0") {
       pa.r0 = in.number(key, kPositive);
     } else if (key.lower == "pe") {
@@ -119,9 +127,10 @@ void parse_palpha(Cursor& in, std::string_view file, const Token& model, PAlphaP
               fmt::format("PS = {} must exceed PE = {} (dyn/cm2)", pa.ps, pa.pe));
 }
 
-void parse_vm(Cursor& in, VonMisesParams& vm) {
+void parse_vm(Cursor& in, VonMisesParams& vm, std::set<std::string>& given) {
   while (!in.done()) {
     const Token& key = in.next();
+    in.once(key, given, "this line");
     if (key.lower == "g0") {
       vm.g0 = in.number(key, kPositive);
     } else if (key.lower == "y0") {
@@ -132,9 +141,10 @@ void parse_vm(Cursor& in, VonMisesParams& vm) {
   }
 }
 
-void parse_sg(Cursor& in, SteinbergGuinanParams& sg) {
+void parse_sg(Cursor& in, SteinbergGuinanParams& sg, std::set<std::string>& given) {
   while (!in.done()) {
     const Token& key = in.next();
+    in.once(key, given, "this line");
     const std::string& k = key.lower;
     if (k == "g0") {
       sg.g0 = in.number(key, kPositive);
@@ -186,16 +196,16 @@ void parse_eos(std::string_view file, const Block& block, Deck& deck) {
                   fmt::format("no built-in table '{}' (allowed: copper; other materials: give "
                               "R0, CS, S1, G0, CV after the name 'copper')",
                               name.text));
-      parse_mgrun(in, e.mg);
+      parse_mgrun(in, e.mg, e.given);
     } else if (model.lower == "ideal" || model.lower == "idgas") {
       e.kind = EosKind::kIdealGas;
-      parse_ideal(in, e.gas);
+      parse_ideal(in, e.gas, e.given);
     } else if (model.lower == "ve") {
       e.kind = EosKind::kVer;
-      parse_ve(in, file, model, e.ve);
+      parse_ve(in, file, model, e.ve, e.given);
     } else if (model.lower == "palpha") {
       e.kind = EosKind::kPAlpha;
-      parse_palpha(in, file, model, e.palpha);
+      parse_palpha(in, file, model, e.palpha, e.given);
     } else {
       deck_fail(
           file, model.line, first.text,
@@ -244,10 +254,10 @@ void parse_epdata(std::string_view file, const Block& block, Deck& deck) {
                   fmt::format("no built-in Steinberg-Guinan table '{}' (allowed: copper; give "
                               "the constants after 'copper' to change them)",
                               name.text));
-      parse_sg(in, ep.sg);
+      parse_sg(in, ep.sg, ep.given);
     } else if (model.lower == "vm" || model.lower == "vonmises") {
       ep.kind = EpKind::kVonMises;
-      parse_vm(in, ep.vm);
+      parse_vm(in, ep.vm, ep.given);
     } else {
       deck_fail(file, model.line, first.text,
                 fmt::format("'{}' is not a strength model (allowed: VER, SG, VM)", model.text));

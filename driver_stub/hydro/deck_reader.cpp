@@ -9,12 +9,42 @@
 
 namespace ver::hydro {
 
+std::string escaped(std::string_view bytes) {
+  std::string out;
+  for (const char ch : bytes) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (u < 0x20 || u >= 0x7f)
+      out += fmt::format("\\x{:02x}", static_cast<unsigned>(u));
+    else
+      out += ch;
+  }
+  return out;
+}
+
+namespace {
+
+/// Control characters escaped (a word of a binary file echoed in a message); UTF-8 kept.
+std::string printable(std::string_view text) {
+  std::string out;
+  for (const char ch : text) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (u < 0x20 || u == 0x7f)
+      out += fmt::format("\\x{:02x}", static_cast<unsigned>(u));
+    else
+      out += ch;
+  }
+  return out;
+}
+
+}  // namespace
+
 void deck_fail(std::string_view file, int line, std::string_view keyword,
                std::string_view message) {
   std::string where(file);
   if (line > 0) where += fmt::format(":{}", line);
-  if (keyword.empty()) throw DeckError(fmt::format("{}: {}", where, message));
-  throw DeckError(fmt::format("{}: keyword '{}': {}", where, keyword, message));
+  if (keyword.empty()) throw DeckError(fmt::format("{}: {}", where, printable(message)));
+  throw DeckError(
+      fmt::format("{}: keyword '{}': {}", where, printable(keyword), printable(message)));
 }
 
 namespace {
@@ -140,6 +170,12 @@ long Cursor::integer(const Token& key, long lo, long hi) {
   if (v != std::floor(v))
     deck_fail(file_, key.line, key.text, fmt::format("{} is not an integer", v));
   return static_cast<long>(v);
+}
+
+void Cursor::once(const Token& key, std::set<std::string>& seen, std::string_view where,
+                  std::string_view as) const {
+  if (!seen.insert(as.empty() ? key.lower : std::string(as)).second)
+    deck_fail(file_, key.line, key.text, fmt::format("given twice in {}", where));
 }
 
 void Cursor::unknown(const Token& key, std::string_view block, std::string_view allowed) const {

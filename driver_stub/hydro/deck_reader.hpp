@@ -2,6 +2,7 @@
 // and a cursor over a block's words that reads "key [=] value" with range checks.
 #pragma once
 
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -43,6 +44,9 @@ class Cursor {
   double number(const Token& key, const Range& range);
   /// An integer after `key` in [lo, hi].
   long integer(const Token& key, long lo, long hi);
+  /// Records `key` (lower case, or `as`) in `seen`; throws "given twice in WHERE" if it was.
+  void once(const Token& key, std::set<std::string>& seen, std::string_view where,
+            std::string_view as = {}) const;
   /// The next word after `key` (any text).
   const Token& word(const Token& key);
   /// Throws "unknown keyword 'x' in BLOCK (allowed: ...)".

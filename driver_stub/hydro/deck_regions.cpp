@@ -1,6 +1,9 @@
 // The `diatom` (material inserts) and `boundary` blocks, and the state keys they share.
 #include <fmt/format.h>
 
+#include <set>
+#include <string>
+
 #include "driver_stub/hydro/deck_blocks.hpp"
 #include "driver_stub/hydro/deck_error.hpp"
 
@@ -76,12 +79,14 @@ void parse_diatom(std::string_view file, const Block& block, Deck& deck) {
     ins.name = in.word(open).text;
     ins.line = open.line;
     bool region = false;
+    std::set<std::string> seen;
     while (true) {
       if (in.done())
         deck_fail(file, open.line, open.text,
                   fmt::format("package '{}' is not closed by endpackage", ins.name));
       const Token& key = in.next();
       if (key.lower == "endpackage") break;
+      in.once(key, seen, fmt::format("package '{}'", ins.name), key.lower == "insert" ? "x" : "");
       if (key.lower == "x") {
         ins.x_lo = in.number(key, {-kInf, kInf, true, true});
         ins.x_hi = in.number(key, {-kInf, kInf, true, true});
@@ -137,8 +142,10 @@ void parse_boundary(std::string_view file, const Block& block, Deck& deck) {
                             "transmissive)",
                             kind.text));
     }
+    std::set<std::string> seen;
     while (!in.done()) {
       const Token& key = in.next();
+      in.once(key, seen, "this boundary line");
       if (b->kind != BoundaryKind::kInflow)
         deck_fail(file, key.line, key.text,
                   fmt::format("only an inflow boundary takes a state ('{}' after '{}')", key.text,

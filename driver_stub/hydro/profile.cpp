@@ -72,7 +72,7 @@ void cell_values(const Hydro& h, int j, const std::vector<double>& u_now,
   }
 }
 
-void write_profile(const Hydro& h, const std::filesystem::path& file) {
+void write_profile(const Hydro& h, const std::filesystem::path& file, const std::string& comment) {
   std::ofstream out(file);
   if (!out) throw std::runtime_error(fmt::format("cannot write {}", file.string()));
   const State& s = h.state;
@@ -80,6 +80,7 @@ void write_profile(const Hydro& h, const std::filesystem::path& file) {
       "# t = {} s, cycle {}; units: x cm, rho g/cm3, p and sigma_xx and q and s dyn/cm2 "
       "(tension positive), T eV, u cm/s, e erg/g, extra variables in host units (ver_abi.h)\n",
       csv_number(s.t), s.cycle);
+  out << comment;
   out << "x";
   for (const auto& c : value_columns(h)) out << ',' << c;
   out << '\n';

@@ -18,8 +18,10 @@ std::vector<std::string> value_columns(const Hydro& h);
 void cell_values(const Hydro& h, int j, const std::vector<double>& u_now, std::vector<double>& row);
 
 /// Writes the profile of the current state: a comment line with t, cycle and units, the
-/// header, one row per cell (x = cell centre). Throws std::runtime_error on I/O failure.
-void write_profile(const Hydro& h, const std::filesystem::path& file);
+/// '#' lines of `comment` (provenance), the header, one row per cell (x = cell centre).
+/// Throws std::runtime_error on I/O failure.
+void write_profile(const Hydro& h, const std::filesystem::path& file,
+                   const std::string& comment = {});
 
 /// A number in the shortest form that reads back to the same double.
 std::string csv_number(double v);

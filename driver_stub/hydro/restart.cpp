@@ -15,7 +15,7 @@ namespace ver::hydro {
 namespace {
 
 constexpr char kMagic[8] = {'V', 'E', 'R', 'H', 'Y', 'D', 'R', 'O'};
-constexpr std::uint32_t kFormat = 1;
+constexpr std::uint32_t kFormat = 2;  // 2: the run id
 
 class Writer {
  public:
@@ -117,6 +117,7 @@ void put_body(Writer& w, const Hydro& h, const RunBook& book) {
   w.vec(h.tracers.x);
   for (const auto& hist : h.tracers.history) w.vec(hist);
   w.pod(h.tracers.next_record);
+  w.str(book.run_id);
   w.pod(book.edits_done);
   w.pod(book.next_restart);
   w.pod(static_cast<std::uint64_t>(book.edits.size()));
@@ -199,6 +200,7 @@ void read_dump(Hydro& h, RunBook& book, const std::filesystem::path& file) {
   for (std::size_t i = 0; i < tr.x.size(); ++i) tr.history.push_back(r.vec_any());
   tr.next_record = r.pod<double>();
   RunBook b;
+  b.run_id = r.str();
   b.edits_done = r.pod<int>();
   b.next_restart = r.pod<long>();
   const auto ne = r.pod<std::uint64_t>();

@@ -28,6 +28,7 @@ struct EditRecord {
 
 /// The run's output bookkeeping that a resumed run needs.
 struct RunBook {
+  std::string run_id;  // kept by a resumed run (its outputs carry the same id)
   int edits_done = 0;
   long next_restart = 0;
   std::vector<EditRecord> edits;

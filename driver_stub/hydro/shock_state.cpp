@@ -223,7 +223,9 @@ MaterialProfile read_profile(const std::filesystem::path& file, std::string& mat
   if (!in) throw std::runtime_error(fmt::format("{}: cannot open", file.string()));
   std::string head, names_line;
   std::getline(in, head);
-  std::getline(in, names_line);
+  int row = 1;
+  while (std::getline(in, names_line) && !names_line.empty() && names_line[0] == '#') ++row;
+  ++row;
   const auto at = head.find("t = ");
   if (head.empty() || head[0] != '#' || at == std::string::npos)
     throw std::runtime_error(
@@ -244,7 +246,6 @@ MaterialProfile read_profile(const std::filesystem::path& file, std::string& mat
   const int cp = column(names, "p_" + material, file);
   const int csxx = column(names, "sxx_" + material, file);
   std::string line;
-  int row = 2;
   while (std::getline(in, line)) {
     ++row;
     if (line.empty()) continue;

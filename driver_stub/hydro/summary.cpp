@@ -84,8 +84,41 @@ std::string timing_json(const Hydro& h, double wall_seconds) {
   return j.text();
 }
 
+namespace {
+
+void provenance_object(Json& j, const SummaryRun& run) {
+  const Provenance& p = run.provenance;
+  j.begin_object("provenance");
+  j.string("version", p.version.empty() ? "unknown" : p.version);
+  j.string("commit", p.commit.empty() ? "unknown" : p.commit);
+  j.string("command_line", p.command_line);
+  j.string("vp_data", p.vp_data);
+  j.begin_array("vp_rows");
+  for (const auto& r : p.rows) {
+    j.begin_object();
+    j.string("name", r.name);
+    j.integer("line", r.line);
+    j.string("fnv1a", r.checksum);
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+  j.begin_array("deck_resolved");  // deck_resolved.in line by line ('$ default': defaulted)
+  std::size_t pos = 0;
+  while (pos < run.resolved_deck.size()) {
+    const auto end = run.resolved_deck.find('\n', pos);
+    j.string("", run.resolved_deck.substr(pos, end - pos));
+    if (end == std::string::npos) break;
+    pos = end + 1;
+  }
+  j.end_array();
+}
+
+}  // namespace
+
 std::string summary_json(const Hydro& h, const RunBook& book, double wall_seconds,
-                         const std::string& status) {
+                         const SummaryRun& run) {
+  const std::string& status = run.status;
   const State& s = h.state;
   const BalanceReport b = balance(h);
   Json j;
@@ -93,7 +126,9 @@ std::string summary_json(const Hydro& h, const RunBook& book, double wall_second
   j.string("deck", h.deck.file);
   j.string("title", h.deck.title);
   j.string("mode", h.deck.control.mode == Mode::kEulerian ? "eulerian" : "lagrangian");
+  j.string("run_id", book.run_id);
   j.string("status", status);
+  if (!run.resume_dump.empty()) j.string("resume_dump", run.resume_dump);
   j.integer("cells", s.cells);
   j.begin_array("materials");
   for (const auto& m : h.materials) j.string("", m.name);
@@ -151,6 +186,7 @@ std::string summary_json(const Hydro& h, const RunBook& book, double wall_second
   }
   j.end_array();
   j.integer("tracers", static_cast<long long>(h.tracers.x.size()));
+  provenance_object(j, run);
   j.end_object();
   return j.text();
 }

@@ -6,12 +6,22 @@
 #include <string>
 
 #include "driver_stub/hydro/hydro.hpp"
+#include "driver_stub/hydro/provenance.hpp"
 #include "driver_stub/hydro/restart.hpp"
 
 namespace ver::hydro {
 
+/// How the run ended and where it came from (the summary's status, resume_dump, run_id,
+/// provenance and deck_resolved entries).
+struct SummaryRun {
+  std::string status;       // "completed", "interrupted", "stopped at ...", "failed: ..."
+  std::string resume_dump;  // the dump to resume from (empty: none)
+  Provenance provenance;
+  std::string resolved_deck;  // the text of deck_resolved.in
+};
+
 std::string summary_json(const Hydro& h, const RunBook& book, double wall_seconds,
-                         const std::string& status);
+                         const SummaryRun& run);
 
 /// timing.json: the threads, the wall time, cell updates (cells x cycles) per second, and per
 /// VER hook and per host material the calls, cells, wall time and ns per cell; the whole VER

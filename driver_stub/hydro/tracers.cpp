@@ -52,7 +52,7 @@ void record_tracers(Hydro& h, bool force) {
   while (tr.next_record <= h.state.t) tr.next_record += interval;
 }
 
-void write_tracers(const Hydro& h, const std::filesystem::path& dir) {
+void write_tracers(const Hydro& h, const std::filesystem::path& dir, const std::string& comment) {
   const std::vector<std::string> cols = value_columns(h);
   const std::size_t width = cols.size() + 3;
   for (std::size_t i = 0; i < h.tracers.x.size(); ++i) {
@@ -61,6 +61,7 @@ void write_tracers(const Hydro& h, const std::filesystem::path& dir) {
     if (!out) throw std::runtime_error(fmt::format("cannot write {}", file.string()));
     out << fmt::format("# tracer {} starting at x = {} cm; host units as in the profiles\n", i + 1,
                        csv_number(h.deck.tracers.x[i]));
+    out << comment;
     out << "t,x_tracer,u_tracer";
     for (const auto& c : cols) out << ',' << c;
     out << '\n';

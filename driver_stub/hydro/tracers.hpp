@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "driver_stub/hydro/hydro.hpp"
@@ -18,7 +19,9 @@ void move_tracers(Hydro& h, const std::vector<double>& x_start, double dt);
 /// time, or always when `force`.
 void record_tracers(Hydro& h, bool force);
 
-/// One CSV per tracer: DIR/tracer_NN.csv.
-void write_tracers(const Hydro& h, const std::filesystem::path& dir);
+/// One CSV per tracer: DIR/tracer_NN.csv; `comment` ('#' lines, provenance) after the first
+/// line.
+void write_tracers(const Hydro& h, const std::filesystem::path& dir,
+                   const std::string& comment = {});
 
 }  // namespace ver::hydro

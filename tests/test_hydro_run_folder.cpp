@@ -1,0 +1,266 @@
+// A run a user can trust (issue 16): a reused --out folder is refused unless --force (which
+// clears only run files), `ver shock` refuses a folder mixing two runs, `ver --version` prints
+// what the build embedded, every output carries the run's provenance, deck_resolved.in repeats
+// the run bit for bit, and a run interrupted by SIGINT resumes to the uninterrupted run's
+// profiles byte for byte (but their provenance lines).
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "tests/test_hydro_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ver::test::data_lines;
+using ver::test::first_line;
+using ver::test::slurp;
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(VER_CLI_PATH) + " " + args + " 2>&1";
+  Result r{0, ""};
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return {-1, "popen failed"};
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path dir(const std::string& name) {
+  const fs::path d = fs::path(testing::TempDir()) / ("run_folder_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+const std::string kSod = VER_DATA_DIR "/decks/sod.in";
+const std::string kSand = VER_DATA_DIR "/decks/plate_9kms.in";
+
+nlohmann::json summary(const fs::path& d) {
+  return nlohmann::json::parse(slurp(d / "summary.json"));
+}
+
+/// Every profile and tracer of `a` has a twin in `b` with the same first line and data.
+int expect_same_outputs(const fs::path& a, const fs::path& b) {
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(a)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("profile_", 0) != 0 && name.rfind("tracer_", 0) != 0) continue;
+    ++files;
+    const std::string x = slurp(e.path()), y = slurp(b / name);
+    EXPECT_EQ(first_line(x), first_line(y)) << name;
+    EXPECT_EQ(data_lines(x), data_lines(y)) << name;
+  }
+  return files;
+}
+
+TEST(RunFolder, ReuseIsRefusedAndForceClearsOnlyRunFiles) {
+  const fs::path d = dir("reuse");
+  ASSERT_EQ(run("run " + kSod + " --out " + d.string() + " --cells 40 --quiet").code, 0);
+  const std::string id = summary(d)["run_id"];
+  const Result again = run("run " + kSod + " --out " + d.string() + " --cells 60 --quiet");
+  EXPECT_EQ(again.code, 4) << again.out;
+  EXPECT_NE(again.out.find("holds the files of another run"), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find(id), std::string::npos) << again.out;
+  EXPECT_EQ(summary(d)["run_id"], id);  // nothing touched
+  std::ofstream(d / "notes.txt") << "mine\n";
+  std::ofstream(d / "profile_0009.csv") << "# t = 1 s, an old run's profile\n";
+  const Result forced = run("run " + kSod + " --out " + d.string() + " --cells 60 --quiet --force");
+  ASSERT_EQ(forced.code, 0) << forced.out;
+  EXPECT_NE(summary(d)["run_id"], id);
+  EXPECT_FALSE(fs::exists(d / "profile_0009.csv"));
+  EXPECT_EQ(slurp(d / "notes.txt"), "mine\n");  // not a run file: kept
+}
+
+TEST(RunFolder, ShockRefusesAFolderMixingTwoRuns) {
+  const fs::path a = dir("mixed_a"), b = dir("mixed_b");
+  ASSERT_EQ(run("run " + kSand + " --out " + a.string() + " --cells 100 --quiet").code, 0);
+  ASSERT_EQ(run("run " + kSand + " --out " + b.string() + " --cells 120 --quiet").code, 0);
+  EXPECT_EQ(run("shock " + a.string()).code, 0);
+  fs::copy_file(b / "profile_0002.csv", a / "profile_0002.csv",
+                fs::copy_options::overwrite_existing);
+  const Result mixed = run("shock " + a.string());
+  EXPECT_EQ(mixed.code, 1) << mixed.out;
+  EXPECT_NE(
+      mixed.out.find("profile_0002.csv: belongs to run " + summary(b)["run_id"].get<std::string>()),
+      std::string::npos)
+      << mixed.out;
+  EXPECT_NE(mixed.out.find("mixes two runs"), std::string::npos) << mixed.out;
+  fs::remove(b / "summary.json");
+  const Result none = run("shock " + b.string());
+  EXPECT_EQ(none.code, 1);
+  EXPECT_NE(none.out.find("no summary.json"), std::string::npos) << none.out;
+}
+
+TEST(RunFolder, VersionPrintsWhatTheBuildEmbedded) {
+  const Result r = run("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.out.rfind("ver " VER_PROJECT_VERSION " (commit ", 0), 0u) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(\(commit ([0-9a-f]{12}(-dirty)?|unknown)\))")))
+      << r.out;
+  // the summary of a run names the same version and commit
+  const fs::path d = dir("version");
+  ASSERT_EQ(run("run " + kSod + " --out " + d.string() + " --cells 20 --quiet").code, 0);
+  const nlohmann::json p = summary(d)["provenance"];
+  EXPECT_NE(r.out.find("(commit " + p["commit"].get<std::string>() + ")"), std::string::npos);
+  EXPECT_EQ(p["version"], VER_PROJECT_VERSION);
+}
+
+TEST(RunFolder, ProvenanceInEveryOutputAndTheResolvedDeckRepeatsTheRun) {
+  const fs::path a = dir("prov_a"), b = dir("prov_b");
+  ASSERT_EQ(
+      run("run " + kSand + " --out " + a.string() + " --cells 60 --mode lagrangian --quiet").code,
+      0);
+  const nlohmann::json s = summary(a);
+  const std::string id = s["run_id"];
+  EXPECT_TRUE(std::regex_match(id, std::regex("[0-9a-f]{16}"))) << id;
+  const nlohmann::json& p = s["provenance"];
+  EXPECT_NE(p["command_line"].get<std::string>().find("--cells 60 --mode lagrangian"),
+            std::string::npos);
+  EXPECT_NE(p["vp_data"].get<std::string>().find("VP_data"), std::string::npos);
+  ASSERT_EQ(p["vp_rows"].size(), 1u);
+  EXPECT_EQ(p["vp_rows"][0]["name"], "SAND");
+  EXPECT_TRUE(
+      std::regex_match(p["vp_rows"][0]["fnv1a"].get<std::string>(), std::regex("[0-9a-f]{16}")));
+  bool defaulted = false, overridden = false;
+  for (const auto& line : s["deck_resolved"]) {
+    const std::string l = line;
+    defaulted = defaulted || l == "  dtgrowth = 1.1  $ default";
+    overridden = overridden || l == "  mode = lagrangian";  // --mode applied
+  }
+  EXPECT_TRUE(defaulted);
+  EXPECT_TRUE(overridden);
+  int heads = 0;
+  for (const auto& e : fs::directory_iterator(a)) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() != ".csv") continue;
+    const std::string text = slurp(e.path());
+    EXPECT_NE(text.find("\n# run_id " + id + "; ver "), std::string::npos) << name;
+    EXPECT_NE(text.find("\n# vp_data: "), std::string::npos) << name;
+    EXPECT_NE(text.find("\n# deck|   x0 = 0  x1 = 4  cells = 60\n"), std::string::npos) << name;
+    ++heads;
+  }
+  EXPECT_GE(heads, 6);
+  ASSERT_TRUE(fs::exists(a / "deck_resolved.in"));
+  const Result again =
+      run("run " + (a / "deck_resolved.in").string() + " --out " + b.string() + " --quiet");
+  ASSERT_EQ(again.code, 0) << again.out;
+  EXPECT_GE(expect_same_outputs(a, b), 6);
+  const auto physics = [](const fs::path& d) {  // the summary but its clock, ids and deck name
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(ver::test::without_clock(slurp(d)));
+    j.erase("deck");
+    return j.dump(2);
+  };
+  EXPECT_EQ(physics(a / "summary.json"), physics(b / "summary.json"));
+}
+
+/// A deck of one cheap run with a progress line every cycle (the interrupt test's clock).
+fs::path interrupt_deck(const fs::path& d) {
+  fs::create_directories(d);
+  const fs::path deck = d / "sod_progress.in";
+  std::string text = slurp(kSod);
+  text.replace(text.find("progress = 50"), 13, "progress = 1  edit = 0.04");
+  text.replace(text.find("cells = 200"), 11, "cells = 300");
+  std::ofstream(deck) << text;
+  return deck;
+}
+
+TEST(RunFolder, SigintWritesADumpAndTheResumedRunEqualsTheUninterruptedOne) {
+  const fs::path d = dir("sigint");
+  const fs::path deck = interrupt_deck(d);
+  const fs::path whole = d / "whole", cut = d / "cut";
+  ASSERT_EQ(run("run " + deck.string() + " --out " + whole.string() + " --quiet").code, 0);
+  const long cycles = summary(whole)["cycles"];
+  ASSERT_GT(cycles, 300);
+
+  // The child writes a progress line per cycle into a pipe of one page that this test reads
+  // only after the signal: the child blocks after a few dozen cycles, so the signal reaches it
+  // mid-run whatever the machine's speed.
+  int fds[2];
+  ASSERT_EQ(pipe(fds), 0);
+  fcntl(fds[0], F_SETPIPE_SZ, 4096);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    dup2(fds[1], STDOUT_FILENO);
+    dup2(fds[1], STDERR_FILENO);
+    close(fds[0]);
+    close(fds[1]);
+    const std::string out = cut.string(), deck_path = deck.string();
+    execl(VER_CLI_PATH, VER_CLI_PATH, "run", deck_path.c_str(), "--out", out.c_str(), "--no-bar",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(fds[1]);
+  std::string log;
+  std::array<char, 256> buf{};
+  while (log.find("run id") == std::string::npos) {  // the handler is installed by then
+    const ssize_t n = read(fds[0], buf.data(), buf.size());
+    ASSERT_GT(n, 0) << log;
+    log.append(buf.data(), static_cast<std::size_t>(n));
+  }
+  kill(child, SIGINT);
+  for (ssize_t n; (n = read(fds[0], buf.data(), buf.size())) > 0;)
+    log.append(buf.data(), static_cast<std::size_t>(n));
+  close(fds[0]);
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << log;
+  EXPECT_EQ(WEXITSTATUS(status), 5) << log;
+  EXPECT_NE(log.find("interrupted by signal 2"), std::string::npos) << log;
+
+  const nlohmann::json s = summary(cut);
+  EXPECT_EQ(s["status"], "interrupted");
+  EXPECT_LT(s["cycles"].get<long>(), cycles);
+  const fs::path dump = s["resume_dump"].get<std::string>();
+  ASSERT_TRUE(fs::exists(dump)) << dump;
+  EXPECT_TRUE(fs::exists(cut / "profile_0000.csv"));
+  const Result resumed = run("run " + deck.string() + " --out " + cut.string() + " --quiet " +
+                             "--resume " + dump.string());
+  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  EXPECT_EQ(summary(cut)["run_id"], s["run_id"]);  // the same run, continued
+  EXPECT_EQ(summary(cut)["status"], "completed");
+  EXPECT_EQ(expect_same_outputs(whole, cut), 6);  // t = 0, 5 edits at 0.04 s
+  EXPECT_EQ(ver::test::without_clock(slurp(whole / "summary.json")),
+            ver::test::without_clock(slurp(cut / "summary.json")));
+}
+
+TEST(RunFolder, RestartRetentionKeepsTheNewestDumps) {
+  const fs::path d = dir("keep");
+  fs::create_directories(d);
+  std::string text = slurp(kSod);
+  text += "edit\n  restart 20 keep 2\nendedit\n";
+  std::ofstream(d / "keep.in") << text;
+  ASSERT_EQ(run("run " + (d / "keep.in").string() + " --out " + (d / "out").string() +
+                " --cells 100 --quiet")
+                .code,
+            0);
+  std::vector<std::string> dumps;
+  for (const auto& e : fs::directory_iterator(d / "out"))
+    if (e.path().extension() == ".dump") dumps.push_back(e.path().filename().string());
+  std::sort(dumps.begin(), dumps.end());
+  ASSERT_EQ(dumps.size(), 2u);
+  const long cycles = summary(d / "out")["cycles"];
+  const long last = cycles / 20 * 20;
+  EXPECT_EQ(dumps[1], fmt::format("restart_{:08d}.dump", last));
+  EXPECT_EQ(dumps[0], fmt::format("restart_{:08d}.dump", last - 20));
+}
+
+}  // namespace
