@@ -194,4 +194,48 @@ TEST(Cli, BadOptionsExitWithTwo) {
   }
 }
 
+/// The command lines of README.md's indented code blocks that call the built tool or
+/// tools/plot_run.py, their trailing "# comment" removed, in file order.
+std::vector<std::string> readme_commands() {
+  std::ifstream in(VER_SOURCE_DIR "/README.md");
+  std::vector<std::string> out;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("    ", 0) != 0) continue;
+    std::string cmd = line.substr(line.find_first_not_of(' '));
+    if (cmd.rfind("build/release/ver ", 0) != 0 &&
+        cmd.rfind("/usr/bin/python3 tools/plot_run.py", 0) != 0)
+      continue;
+    if (const auto hash = cmd.find("  #"); hash != std::string::npos) cmd.resize(hash);
+    while (!cmd.empty() && cmd.back() == ' ') cmd.pop_back();
+    out.push_back(cmd);
+  }
+  return out;
+}
+
+TEST(Readme, EveryCommandRuns) {
+  // Each command as written, in a scratch folder holding `data` (a link to the project's),
+  // with build/release/ver standing for this build's tool and tools/ for the project's.
+  REQUIRE_CLI();
+  const std::vector<std::string> commands = readme_commands();
+  ASSERT_GE(commands.size(), 9u);
+  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "readme";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::filesystem::create_directory_symlink(VER_DATA_DIR, dir / "data");
+  for (std::string cmd : commands) {
+    SCOPED_TRACE(cmd);
+    const std::string tool = "build/release/ver ";
+    if (cmd.rfind(tool, 0) == 0)
+      cmd = fmt::format("'{}' {}", VER_CLI_PATH, cmd.substr(tool.size()));
+    const std::string tools = "tools/plot_run.py";
+    if (const auto at = cmd.find(tools); at != std::string::npos)
+      cmd.replace(at, tools.size(), VER_SOURCE_DIR "/tools/plot_run.py");
+    const std::string shell = fmt::format("cd '{}' && ( {} ) > /dev/null 2>&1", dir.string(), cmd);
+    const int status = std::system(shell.c_str());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
+  }
+  EXPECT_GT(std::filesystem::file_size(dir / "point.csv"), 1000u);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "run_plate_5kms" / "run.png"));
+}
+
 }  // namespace

@@ -2,6 +2,7 @@
 // error naming file, line and keyword, --stop-cycle / --resume, --mode and --cells.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "driver_stub/hydro/deck_error.hpp"
+#include "driver_stub/hydro/deck_parser.hpp"
 #include "tests/test_hydro_support.hpp"
 
 namespace {
@@ -102,6 +105,85 @@ TEST(HydroCli, StopAndResume) {
                        (d / "restart_00000020.dump").string());
   EXPECT_EQ(c.code, 1);
   EXPECT_NE(c.out.find("written for another deck"), std::string::npos) << c.out;
+}
+
+std::string deck_error(const std::string& text) {
+  try {
+    ver::hydro::parse_deck(text, "t.in");
+  } catch (const ver::hydro::DeckError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const std::string kTail =
+    "mesh\n x0 = 0 x1 = 1 cells = 10\nendmesh\neos\n mat1 ideal air\nendeos\n"
+    "diatom\n package a\n  material 1 x 0 1 density 1 pressure 1\n endpackage\nenddiatom\n";
+
+TEST(HydroCli, RepeatedKeysAreErrorsEverywhere) {
+  EXPECT_NE(deck_error("control\n tstop = 1 cfl = 0.5\n cfl = 0.6\nendcontrol\n" + kTail)
+                .find("t.in:3: keyword 'cfl': given twice in block 'control'"),
+            std::string::npos);
+  EXPECT_NE(deck_error("control\n tstop = 1 dtfrac = 0.5 cfl = 0.6\nendcontrol\n" + kTail)
+                .find("keyword 'cfl': given twice"),
+            std::string::npos);
+  std::string mesh = kTail;
+  mesh.replace(mesh.find("cells = 10"), 10, "cells = 10 cells = 20");
+  EXPECT_NE(
+      deck_error("control\n tstop = 1\nendcontrol\n" + mesh).find("given twice in block 'mesh'"),
+      std::string::npos);
+  std::string pkg = kTail;
+  pkg.replace(pkg.find("density 1"), 9, "density 1 density 2");
+  EXPECT_NE(deck_error("control\n tstop = 1\nendcontrol\n" + pkg)
+                .find("keyword 'density': given twice in package 'a'"),
+            std::string::npos);
+  std::string gas = kTail;
+  gas.replace(gas.find("mat1 ideal air"), 14, "mat1 ideal air GAMMA = 1.4 GAMMA = 1.3");
+  EXPECT_NE(deck_error("control\n tstop = 1\nendcontrol\n" + gas)
+                .find("keyword 'GAMMA': given twice in this line"),
+            std::string::npos);
+  EXPECT_EQ(deck_error("control\n tstop = 1\nendcontrol\n" + kTail), "");
+}
+
+TEST(HydroCli, OneErrorPerBlockInOnePass) {
+  std::string bad = kTail;
+  bad.replace(bad.find("cells = 10"), 10, "cells = -3");
+  bad.replace(bad.find("mat1 ideal air"), 14, "mat1 sesame air");
+  const std::string e = deck_error("control\n tstop = 1 cfl = 2\nendcontrol\n" + bad);
+  EXPECT_NE(e.find("t.in:2: keyword 'cfl'"), std::string::npos) << e;
+  EXPECT_NE(e.find("t.in:5: keyword 'cells'"), std::string::npos) << e;
+  EXPECT_NE(e.find("'sesame' is not an EOS model"), std::string::npos) << e;
+  EXPECT_EQ(std::count(e.begin(), e.end(), '\n'), 2) << e;  // three lines
+}
+
+TEST(HydroCli, DirectoryAndBinaryDecksAreNamed) {
+  const fs::path d = dir("hostile");
+  fs::create_directories(d / "deck_dir");
+  const Result as_dir = run("run " + (d / "deck_dir").string() + " --out " + (d / "o").string());
+  EXPECT_EQ(as_dir.code, 1);
+  EXPECT_NE(as_dir.out.find("deck_dir: is a directory, not a deck file"), std::string::npos)
+      << as_dir.out;
+  {
+    std::ofstream bin(d / "bin.in", std::ios::binary);
+    bin << "control\n tstop = 1\n" << std::string("\x00\x01\xff junk", 8) << "\nendcontrol\n";
+  }
+  const Result binary = run("run " + (d / "bin.in").string() + " --out " + (d / "o").string());
+  EXPECT_EQ(binary.code, 1);
+  EXPECT_NE(binary.out.find("bin.in:3: not a text deck: byte 19 is \\x00 (bytes from there: "
+                            "\\x00\\x01\\xff junk"),
+            std::string::npos)
+      << binary.out;
+}
+
+TEST(HydroCli, VpDataAfterTheSubcommand) {
+  const fs::path d = dir("vp_after");
+  const std::string vp = VER_DATA_DIR "/VP_data";
+  const Result r = run("run " VER_DATA_DIR "/decks/plate_9kms.in --cells 100 --quiet --out " +
+                       d.string() + " --vp-data " + vp);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(slurp(d / "summary.json").find("\"vp_data\": \"" + vp + "\""), std::string::npos);
+  EXPECT_EQ(run("shock " + d.string() + " --vp-data " + vp).code, 0);
+  EXPECT_EQ(run("--vp-data " + vp + " shock " + d.string()).code, 0);
 }
 
 }  // namespace

@@ -107,6 +107,17 @@ int run_eos(const GlobalOptions& global, const EosOptions& o) {
   fmt::print("{}", o.json ? report_json(report) : report_text(report));
   if (report.status != eos::EosStatus::kOk) {
     fmt::print(stderr, "ver eos: {}: {}\n", status_name(report.status), describe(report.status));
+    if (o.energy && !o.pte) {
+      // What energy this density and these extra variables take: the temperature form at 300 K.
+      const eos::MixturePoint ref = eos::temperature_form(m.eos, o.rho, 300.0, isv);
+      if (ref.status == eos::EosStatus::kOk)
+        fmt::print(stderr,
+                   "ver eos: hint: at rho = {} g/cm3 with these extra variables (theta = {}) the "
+                   "energy at 300 K is e = {:.6g} kJ/g and lower energies approach the cold "
+                   "curve; give a larger --energy, the temperature form (--temperature T), or "
+                   "--pte (theta and chi solved)\n",
+                   echo(o.rho), echo(isv.theta), ref.e);
+    }
     return kExitFailed;
   }
   return kExitOk;
