@@ -194,6 +194,30 @@ TEST(Cli, BadOptionsExitWithTwo) {
   }
 }
 
+TEST(Cli, RangeWarningsOnceOutsideTheFittedRange) {
+  REQUIRE_CLI();
+  const CliRun hot = ver("eos SAND --rho 0.4 -T 1e9");
+  EXPECT_EQ(hot.code, 0) << hot.err;
+  EXPECT_NE(hot.err.find("ver eos: warning: the state: T1 = 2e+09 K (gas) is outside the range "
+                         "the model was fitted for (T1 <= 1e+08 K"),
+            std::string::npos)
+      << hot.err;
+  const CliRun high = ver("hugoniot SAND --kind pte --pmax 1e4");
+  EXPECT_EQ(high.code, 0) << high.err;
+  const std::string above = "is outside the range the model was fitted for (p <= 60 GPa";
+  ASSERT_NE(high.err.find(above), std::string::npos) << high.err;
+  EXPECT_EQ(high.err.find(above), high.err.rfind(above)) << "warned twice: " << high.err;
+  EXPECT_NE(high.err.find("T2 = "), std::string::npos) << high.err;  // millions of K
+  // the main job's commands and the README's stay inside
+  for (const char* args : {"hugoniot SAND --kind pte", "hugoniot SAND --kind solid",
+                           "eos SAND --rho 0.4 -T 300", "eos SAND --rho 0.4 --energy 0.01 --pte",
+                           "point SAND --uniaxial-strain --rate 1e5 --to-density 2.0 -q"}) {
+    const CliRun r = ver(args);
+    EXPECT_EQ(r.code, 0) << args;
+    EXPECT_EQ(r.err.find("warning"), std::string::npos) << args << ": " << r.err;
+  }
+}
+
 /// The command lines of README.md's indented code blocks that call the built tool or
 /// tools/plot_run.py, their trailing "# comment" removed, in file order.
 std::vector<std::string> readme_commands() {

@@ -263,4 +263,28 @@ TEST(RunFolder, RestartRetentionKeepsTheNewestDumps) {
   EXPECT_EQ(dumps[0], fmt::format("restart_{:08d}.dump", last - 20));
 }
 
+TEST(RunFolder, RangeWarningInTheSummaryOnceAndNotForAShippedDeck) {
+  const fs::path d = dir("range");
+  ASSERT_EQ(run("run " + kSand + " --out " + (d / "ok").string() + " --cells 100 --quiet").code, 0);
+  EXPECT_TRUE(summary(d / "ok")["range_warnings"].empty());
+  std::string text = slurp(kSand);  // the 9 km/s deck at 20 km/s: p far above 60 GPa
+  for (std::size_t at; (at = text.find("velocity 9.0e5")) != std::string::npos;)
+    text.replace(at, 14, "velocity 2.0e6");
+  text.replace(text.find("vpdata ../VP_data"), 17, "vpdata " VER_DATA_DIR "/VP_data");
+  std::ofstream(d / "fast.in") << text;
+  const Result r = run("run " + (d / "fast.in").string() + " --out " + (d / "fast").string() +
+                       " --cells 100 --no-bar");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json w = summary(d / "fast")["range_warnings"];
+  ASSERT_GE(w.size(), 1u);
+  const std::string first = w[0];
+  EXPECT_NE(first.find("material sand, cell "), std::string::npos) << first;
+  EXPECT_NE(first.find("p (GPa) = "), std::string::npos) << first;
+  const std::string limit = "(p <= 60 GPa";
+  int said = 0;
+  for (const auto& line : w) said += std::string(line).find(limit) != std::string::npos;
+  EXPECT_EQ(said, 1);  // once, though every later edit is above it too
+  EXPECT_NE(r.out.find("warning: material sand, cell "), std::string::npos);
+}
+
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "driver_stub/cli/commands.hpp"
 #include "driver_stub/cli/eos_report.hpp"
+#include "driver_stub/cli/fit_range.hpp"
 #include "eos_module/equilibrium.hpp"
 #include "eos_module/mixture.hpp"
 
@@ -105,6 +106,10 @@ int run_eos(const GlobalOptions& global, const EosOptions& o) {
   report.given = o.energy ? *o.energy : *o.temperature;
 
   fmt::print("{}", o.json ? report_json(report) : report_text(report));
+  if (report.status == eos::EosStatus::kOk) {
+    RangeWarnings range("eos");
+    range.check(report.point, m.eos.solid.rho0, "the state");
+  }
   if (report.status != eos::EosStatus::kOk) {
     fmt::print(stderr, "ver eos: {}: {}\n", status_name(report.status), describe(report.status));
     if (o.energy && !o.pte) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "driver_stub/cli/commands.hpp"
+#include "driver_stub/cli/fit_range.hpp"
 #include "eos_module/hugoniot.hpp"
 
 namespace ver::cli {
@@ -50,8 +51,13 @@ int run_hugoniot(const GlobalOptions& global, const HugoniotOptions& o) {
 
   std::string out = "# p_GPa,rho_g_cm3,Us_km_s,up_km_s,T_K,theta,e_kJ_g,status\n";
   int failed = 0;
-  for (const eos::HugoniotPoint& h : curve) {
+  RangeWarnings range("hugoniot");
+  for (std::size_t i = 0; i < curve.size(); ++i) {
+    const eos::HugoniotPoint& h = curve[i];
     if (h.status != eos::EosStatus::kOk) ++failed;
+    if (h.status == eos::EosStatus::kOk)
+      range.check(h.p, h.T, h.T, h.rho2, m.eos.solid.rho0,
+                  fmt::format("point {} (p = {:.6g} GPa)", i + 1, h.p));
     out +=
         fmt::format("{},{},{},{},{},{},{},{}\n", number(h.p), number(h.rho), number(h.Us),
                     number(h.up), number(h.T), number(h.theta), number(h.e), status_name(h.status));

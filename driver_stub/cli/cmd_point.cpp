@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "driver_stub/cli/commands.hpp"
+#include "driver_stub/cli/fit_range.hpp"
 #include "driver_stub/point/csv.hpp"
 #include "driver_stub/point/integrator.hpp"
 #include "driver_stub/point/path_file.hpp"
@@ -142,8 +143,11 @@ int run_point(const GlobalOptions& global, const PointOptions& o) {
   point::Summary summary;
   summary.material = loaded.material.name;
   summary.path = path.source;
+  RangeWarnings range("point");
   const point::RowSink sink = [&](const point::Row& row) {
     csv(row);
+    range.check(row.state->eos, loaded.material.eos.solid.rho0,
+                fmt::format("row {} (t = {:.6g} s)", row.index, row.state->t * 1e-5));
     summary.balance.add(point::balance_row(row));
   };
   summary.run = point::run_path(loaded.material, path, sink);

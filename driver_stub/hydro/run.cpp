@@ -10,6 +10,7 @@
 #include "driver_stub/hydro/cycle.hpp"
 #include "driver_stub/hydro/deck_resolved.hpp"
 #include "driver_stub/hydro/diagnostics.hpp"
+#include "driver_stub/hydro/fit_range.hpp"
 #include "driver_stub/hydro/profile.hpp"
 #include "driver_stub/hydro/progress.hpp"
 #include "driver_stub/hydro/restart.hpp"
@@ -32,6 +33,7 @@ void write_text(const std::filesystem::path& file, const std::string& text) {
 struct Outputs {
   std::filesystem::path dir;
   std::string comment;
+  HostRangeCheck* range = nullptr;  // checked at every edit
 };
 
 void edit(Hydro& h, RunBook& book, const Outputs& out, Progress& progress) {
@@ -44,6 +46,7 @@ void edit(Hydro& h, RunBook& book, const Outputs& out, Progress& progress) {
       "edit {:>3d}: t {:.6e} s, cycle {}, {} (mass balance {:.2e}, "
       "energy balance {:.2e})",
       book.edits_done - 1, h.state.t, h.state.cycle, name, b.mass_error, b.energy_error));
+  for (const std::string& w : out.range->scan(h)) progress.line("warning: " + w);
 }
 
 std::filesystem::path dump(const Hydro& h, const RunBook& book, const std::filesystem::path& dir,
@@ -86,7 +89,8 @@ RunOutcome run_deck(Hydro& h, const RunOptions& o) {
   prov.rows = vp_rows(h.deck, prov.vp_data);
   const std::string resolved = resolved_deck(h.deck, prov.vp_data);
   write_text(o.out_dir / "deck_resolved.in", resolved);
-  const Outputs out{o.out_dir, provenance_comment(prov, resolved)};
+  HostRangeCheck range;
+  const Outputs out{o.out_dir, provenance_comment(prov, resolved), &range};
   const std::vector<double> times = output_times(h.deck);
   Progress progress(o.log, h.deck.control.progress, o.progress_bar, h.deck.control.tstop);
   progress.line(fmt::format(
@@ -149,7 +153,7 @@ RunOutcome run_deck(Hydro& h, const RunOptions& o) {
   outcome.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   outcome.summary = o.out_dir / "summary.json";
-  SummaryRun run{status, outcome.dump.string(), prov, resolved};
+  SummaryRun run{status, outcome.dump.string(), prov, resolved, range.warnings()};
   write_text(outcome.summary, summary_json(h, book, outcome.wall_seconds, run));
   write_text(o.out_dir / "timing.json", timing_json(h, outcome.wall_seconds));
   const BalanceReport b = balance(h);

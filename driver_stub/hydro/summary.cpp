@@ -186,6 +186,9 @@ std::string summary_json(const Hydro& h, const RunBook& book, double wall_second
   }
   j.end_array();
   j.integer("tracers", static_cast<long long>(h.tracers.x.size()));
+  j.begin_array("range_warnings");  // docs/eos.md, range of the fit
+  for (const auto& w : run.range_warnings) j.string("", w);
+  j.end_array();
   provenance_object(j, run);
   j.end_object();
   return j.text();

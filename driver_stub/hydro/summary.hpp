@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "driver_stub/hydro/hydro.hpp"
 #include "driver_stub/hydro/provenance.hpp"
@@ -17,7 +18,8 @@ struct SummaryRun {
   std::string status;       // "completed", "interrupted", "stopped at ...", "failed: ..."
   std::string resume_dump;  // the dump to resume from (empty: none)
   Provenance provenance;
-  std::string resolved_deck;  // the text of deck_resolved.in
+  std::string resolved_deck;                // the text of deck_resolved.in
+  std::vector<std::string> range_warnings;  // states outside the model's fitted range
 };
 
 std::string summary_json(const Hydro& h, const RunBook& book, double wall_seconds,
