@@ -88,6 +88,7 @@ if(VER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(python)  # ver_model: the pybind11 module, when pybind11 is found
 if(VER_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
