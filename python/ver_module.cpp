@@ -20,6 +20,7 @@
 #include "eos_module/mixture.hpp"
 #include "ep_module/diagnostic.hpp"
 #include "ep_module/material.hpp"
+#include "ep_module/update.hpp"
 #include "ep_module/vp_data.hpp"
 #include "ep_module/vp_keys.hpp"
 
@@ -156,6 +157,43 @@ py::array_t<PointRow> uniaxial_strain(const ver::Material& m, double rate, doubl
   return out;
 }
 
+py::array_t<double> to_array(const double* v, std::size_t n) {
+  py::array_t<double> a(static_cast<py::ssize_t>(n));
+  for (std::size_t i = 0; i < n; ++i) a.mutable_at(static_cast<py::ssize_t>(i)) = v[i];
+  return a;
+}
+
+/// One constitutive update of a cell (ep_module/update.hpp) from the material's reference
+/// state (rho0, e = 0, the initial extra variables).
+py::dict update_cell(const ver::Material& m, const std::array<double, 6>& D_per_s, double dt_s,
+                     double rho_new) {
+  const ver::ModelLevels levels = m.options.levels;
+  std::string error;
+  const std::optional<ver::point::PointState> start = ver::point::initial_state(m, levels, error);
+  if (!start) throw std::runtime_error(error);
+  ver::CeIsv isv = start->isv;
+  const double p_old = start->eos.mix.p;
+  ver::CellInput in;
+  for (int i = 0; i < 6; ++i) in.D[i] = D_per_s[i] * 1e-5;  // 1/s -> 1/(10 us)
+  in.dt = dt_s / 1e-5;
+  in.rho_new = rho_new;
+  in.p_old = p_old;
+  const ver::UpdateConstants k = ver::update_constants(m);
+  const ver::CellResult r = ver::update_cell(k, levels, in, isv);
+  py::dict out;
+  out["status"] = static_cast<int>(r.status);
+  out["message"] = std::string(ver::describe(r.status));
+  out["s"] = to_array(r.s.data(), 6);
+  out["usm"] = r.usm;
+  out["entropy_production"] = r.entropy_production;
+  out["e"] = to_array(isv.e.data(), 5);
+  out["lambda"] = to_array(isv.lambda.data(), 5);
+  out["c"] = isv.c;
+  out["theta"] = isv.theta;
+  out["chi"] = isv.chi;
+  return out;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_core, mod) {
@@ -216,4 +254,12 @@ PYBIND11_MODULE(_core, mod) {
           "The material point under uniaxial strain at `rate` (1/s, > 0) to `to_density` "
           "(g/cm3), as `ver point` (docs/point.md): t s, rho g/cm3, e kJ/g, p GPa, sigma11 GPa "
           "(tension positive), theta, T1 T2 K. Raises RuntimeError when a step fails.");
+  mod.def("update_cell", &update_cell, py::arg("material"), py::arg("D"), py::arg("dt"),
+          py::arg("rho_new"),
+          "One Lagrangian constitutive update of a cell (docs/update.md): velocity gradient D "
+          "(6 values 11 22 33 12 23 31, 1/s), step dt (s), density at n+1 rho_new (g/cm3), from "
+          "the material's reference state. Returns a dict: "
+          "status (0 ok) and message, s (mixture stress deviator, 6 values, GPa), usm (GPa), "
+          "entropy_production (kJ/(g K)), the extra variables e, lambda (5 values, cm3/g), c, "
+          "theta, chi (kJ/(g K)) at n+1.");
 }

@@ -71,6 +71,23 @@ def test_uniaxial_strain_matches_the_tool(sand):
     assert float(rows[-1]["theta"]) == pytest.approx(p["theta"][-1], rel=1e-12)
 
 
+def test_update_cell_compresses_and_produces_entropy(sand):
+    rate, dt = 1e5, 1e-8  # 1/s, s: a uniaxial compression step of strain 1e-3
+    rho_new = 0.4 * np.exp(rate * dt)
+    r = vm.update_cell(sand, D=[-rate, 0, 0, 0, 0, 0], dt=dt, rho_new=rho_new)
+    assert r["status"] == 0, r["message"]
+    assert r["s"].shape == (6,) and r["s"][0] < 0  # compressive deviator along x
+    assert r["s"][1] == pytest.approx(r["s"][2]) and r["s"][0] == pytest.approx(-2 * r["s"][1])
+    assert r["entropy_production"] >= 0.0
+    assert 0 < r["theta"] < sand_theta0(sand)  # compaction closes pores
+    bad = vm.update_cell(sand, D=[0, 0, 0, 0, 0, 0], dt=-1.0, rho_new=0.4)
+    assert bad["status"] == 1  # kBadInput
+
+
+def sand_theta0(m):
+    return vm.eos_temperature(m, [0.4], [293.0])["theta"][0]
+
+
 def test_example_fit_recovers_psi00():
     r = subprocess.run([sys.executable, os.path.join(SRC, "python", "examples", "fit_psi00.py"),
                         "--vp-data", VP], capture_output=True, text=True)

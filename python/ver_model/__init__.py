@@ -11,12 +11,13 @@ each docstring):
     s["p"], s["T1"], s["T2"]
     h = vm.hugoniot(sand, "pte", pmax=10.0)             # p, rho, Us, up, T, theta, e, rho2
     path = vm.uniaxial_strain(sand, rate=1e5, to_density=2.0)   # t, rho, p, sigma11, theta
+    cell = vm.update_cell(sand, D=[-1e5, 0, 0, 0, 0, 0], dt=1e-8, rho_new=0.4 * (1 + 1e-3))
 """
 import os
 
 import numpy as np
 
-from ._core import (Material, __version__, commit, hugoniot, uniaxial_strain,  # noqa: F401
+from ._core import (Material, __version__, commit, hugoniot, uniaxial_strain, update_cell,  # noqa: F401,E501
                     eos_energy as _eos_energy, eos_temperature as _eos_temperature)
 
 
