@@ -1,64 +1,47 @@
 #include "driver_stub/cli/json.hpp"
 
-#include <fmt/format.h>
-
 #include <cmath>
 
 namespace ver::cli {
 
-JsonWriter::JsonWriter() : out_("{"), empty_{true} {}
+JsonWriter::JsonWriter() : root_(nlohmann::ordered_json::object()), open_{&root_} {}
 
-void JsonWriter::key(std::string_view name) {
-  if (!empty_.back()) out_ += ',';
-  empty_.back() = false;
-  out_ += '\n';
-  out_.append(2 * empty_.size(), ' ');
-  out_ += json_quote(name);
-  out_ += ": ";
+nlohmann::ordered_json& JsonWriter::slot(std::string_view key) {
+  return (*open_.back())[std::string(key)];
 }
 
-void JsonWriter::begin(std::string_view name) {
-  key(name);
-  out_ += '{';
-  empty_.push_back(true);
+void JsonWriter::begin(std::string_view key) {
+  nlohmann::ordered_json& s = slot(key);
+  s = nlohmann::ordered_json::object();
+  open_.push_back(&s);
 }
 
 void JsonWriter::end() {
-  const bool was_empty = empty_.back();
-  empty_.pop_back();
-  if (!was_empty) {
-    out_ += '\n';
-    out_.append(2 * empty_.size(), ' ');
-  }
-  out_ += '}';
+  if (open_.size() > 1) open_.pop_back();
 }
 
-void JsonWriter::number(std::string_view name, double value) {
-  key(name);
-  out_ += std::isfinite(value) ? fmt::format("{:.17g}", value) : std::string("null");
+void JsonWriter::number(std::string_view key, double value) {
+  slot(key) = std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json();
 }
 
-void JsonWriter::integer(std::string_view name, long long value) {
-  key(name);
-  out_ += fmt::format("{}", value);
+void JsonWriter::integer(std::string_view key, long long value) {
+  slot(key) = value;
 }
 
-void JsonWriter::string(std::string_view name, std::string_view value) {
-  key(name);
-  out_ += json_quote(value);
+void JsonWriter::string(std::string_view key, std::string_view value) {
+  slot(key) = std::string(value);
 }
 
-void JsonWriter::quantity(std::string_view name, double value, std::string_view unit) {
-  begin(name);
+void JsonWriter::quantity(std::string_view key, double value, std::string_view unit) {
+  begin(key);
   number("value", value);
   string("unit", unit);
   end();
 }
 
 std::string JsonWriter::finish() {
-  while (!empty_.empty()) end();
-  out_ += '\n';
-  return std::move(out_);
+  open_.resize(1);
+  return root_.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace ver::cli

@@ -1,11 +1,11 @@
-// A minimal pretty-printing JSON writer for the tool's reports (objects, strings, numbers).
+// The JSON writer of the tool's reports (objects, strings, numbers) in the order written,
+// serialised by nlohmann-json (Debian nlohmann-json3-dev), indent two.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include "common/json_text.hpp"
 
 namespace ver::cli {
 
@@ -17,7 +17,7 @@ class JsonWriter {
   void begin(std::string_view key);
   void end();
 
-  /// Finite numbers with 17 significant digits; NaN and infinities are written as null.
+  /// Finite numbers in their shortest round-trip form; NaN and infinities are written as null.
   void number(std::string_view key, double value);
   void integer(std::string_view key, long long value);
   void string(std::string_view key, std::string_view value);
@@ -28,10 +28,10 @@ class JsonWriter {
   std::string finish();
 
  private:
-  void key(std::string_view name);
+  nlohmann::ordered_json& slot(std::string_view key);
 
-  std::string out_;
-  std::vector<bool> empty_;  // per open object: nothing written into it yet
+  nlohmann::ordered_json root_;
+  std::vector<nlohmann::ordered_json*> open_;
 };
 
 }  // namespace ver::cli

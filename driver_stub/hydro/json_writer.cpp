@@ -1,85 +1,59 @@
 #include "driver_stub/hydro/json_writer.hpp"
 
-#include <fmt/format.h>
-
 #include <cmath>
+#include <stdexcept>
 
 namespace ver::hydro {
 
-namespace {
-
-std::string quoted(std::string_view s) {
-  std::string out = "\"";
-  for (const char ch : s) {
-    if (ch == '"' || ch == '\\') {
-      out += '\\';
-      out += ch;
-    } else if (static_cast<unsigned char>(ch) < 0x20) {
-      out += fmt::format("\\u{:04x}", static_cast<int>(ch));
-    } else {
-      out += ch;
-    }
+nlohmann::ordered_json& Json::add(std::string_view key, nlohmann::ordered_json value) {
+  if (open_.empty()) {
+    root_ = std::move(value);
+    return root_;
   }
-  return out + "\"";
-}
-
-}  // namespace
-
-void Json::prefix(std::string_view key) {
-  if (!first_.empty()) {
-    if (!first_.back()) out_ += ',';
-    first_.back() = false;
-    out_ += '\n';
-    out_ += std::string(2 * first_.size(), ' ');
+  nlohmann::ordered_json& parent = *open_.back();
+  if (parent.is_array()) {
+    parent.push_back(std::move(value));
+    return parent.back();
   }
-  if (!key.empty()) out_ += quoted(key) + ": ";
+  nlohmann::ordered_json& slot = parent[std::string(key)];
+  slot = std::move(value);
+  return slot;
 }
 
 void Json::begin_object(std::string_view key) {
-  prefix(key);
-  out_ += '{';
-  first_.push_back(true);
+  open_.push_back(&add(key, nlohmann::ordered_json::object()));
 }
 
 void Json::end_object() {
-  const bool empty = first_.back();
-  first_.pop_back();
-  if (!empty) out_ += '\n' + std::string(2 * first_.size(), ' ');
-  out_ += '}';
-  if (first_.empty()) out_ += '\n';
+  if (open_.empty()) throw std::logic_error("Json::end_object without an open object");
+  open_.pop_back();
+  if (open_.empty())
+    out_ = root_.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 void Json::begin_array(std::string_view key) {
-  prefix(key);
-  out_ += '[';
-  first_.push_back(true);
+  open_.push_back(&add(key, nlohmann::ordered_json::array()));
 }
 
 void Json::end_array() {
-  const bool empty = first_.back();
-  first_.pop_back();
-  if (!empty) out_ += '\n' + std::string(2 * first_.size(), ' ');
-  out_ += ']';
+  if (open_.empty()) throw std::logic_error("Json::end_array without an open array");
+  open_.pop_back();
 }
 
 void Json::number(std::string_view key, double v) {
-  prefix(key);
-  out_ += std::isfinite(v) ? fmt::format("{}", v) : "null";
+  add(key, std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr));
 }
 
 void Json::integer(std::string_view key, long long v) {
-  prefix(key);
-  out_ += fmt::format("{}", v);
+  add(key, v);
 }
 
 void Json::string(std::string_view key, std::string_view v) {
-  prefix(key);
-  out_ += quoted(v);
+  add(key, std::string(v));
 }
 
 void Json::boolean(std::string_view key, bool v) {
-  prefix(key);
-  out_ += v ? "true" : "false";
+  add(key, v);
 }
 
 }  // namespace ver::hydro

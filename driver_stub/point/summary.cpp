@@ -3,24 +3,23 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
-#include "common/json_text.hpp"
 #include "common/units.hpp"
 
 namespace ver::point {
 
 namespace {
 
-std::string quote(std::string_view text) {
-  return json_quote(text);
-}
-
-std::string num(double v) {
-  return json_number(v);
-}
+using Json = nlohmann::ordered_json;
 
 double seconds(double t) {
   return units::convert(t, units::kTime, units::kModel, units::kSI);
+}
+
+/// A number, or null when it is not finite.
+Json num(double v) {
+  return std::isfinite(v) ? Json(v) : Json(nullptr);
 }
 
 }  // namespace
@@ -29,37 +28,32 @@ std::string summary_json(const Summary& s) {
   const RunStats& st = s.run.stats;
   const PointState& f = s.run.final_state;
   const double sigma11 = f.s[0] - f.eos.mix.p;
-  std::string o = "{\n";
-  o += fmt::format("  \"material\": {},\n  \"path\": {},\n", quote(s.material), quote(s.path));
-  o += fmt::format("  \"status\": {},\n  \"error\": {},\n", quote(s.run.ok ? "ok" : "failed"),
-                   quote(s.run.error));
-  o += fmt::format("  \"steps\": {},\n", st.steps);
-  o += fmt::format("  \"rejected_substeps\": {{\"tolerance\": {}, \"failure\": {}}},\n",
-                   st.rejected_error, st.rejected_failure);
-  o += fmt::format("  \"dt_s\": {{\"min\": {}, \"max\": {}}},\n", num(seconds(st.dt_min)),
-                   num(seconds(st.dt_max)));
-  o += fmt::format(
-      "  \"max_iterations\": {{\"compaction\": {}, \"heat\": {}, \"strength\": {}, \"energy\": {}, "
-      "\"control\": {}}},\n",
-      st.max_compaction_iterations, st.max_heat_iterations, st.max_strength_iterations,
-      st.max_energy_iterations, st.max_control_iterations);
-  o += fmt::format(
-      "  \"entropy_production\": {{\"total_kJ_gK\": {}, \"min_step_kJ_gK\": {}, "
-      "\"negative_steps\": {}}},\n",
-      num(f.entropy_produced), num(st.min_entropy_production), st.negative_entropy_steps);
-  o += fmt::format("  \"eos_unstable_steps\": {},\n", st.eos_unstable_steps);
-  o += fmt::format(
-      "  \"energy_balance\": {{\"delta_e_kJ_g\": {}, \"work_kJ_g\": {}, \"gross_work_kJ_g\": {}, "
-      "\"relative_error\": {}}},\n",
-      num(s.balance.delta_e()), num(s.balance.work()), num(s.balance.gross_work()),
-      num(s.balance.relative_error()));
-  o += fmt::format(
-      "  \"final\": {{\"t_s\": {}, \"rho_g_cm3\": {}, \"theta\": {}, \"p_GPa\": {}, "
-      "\"sigma11_GPa\": {}, \"T1_K\": {}, \"T2_K\": {}}}\n",
-      num(seconds(f.t)), num(f.rho), num(f.isv.theta), num(f.eos.mix.p), num(sigma11),
-      num(f.eos.gas.T), num(f.eos.solid.T));
-  o += "}\n";
-  return o;
+  Json j;
+  j["material"] = s.material;
+  j["path"] = s.path;
+  j["status"] = s.run.ok ? "ok" : "failed";
+  j["error"] = s.run.error;
+  j["steps"] = st.steps;
+  j["rejected_substeps"] = {{"tolerance", st.rejected_error}, {"failure", st.rejected_failure}};
+  j["dt_s"] = {{"min", num(seconds(st.dt_min))}, {"max", num(seconds(st.dt_max))}};
+  j["max_iterations"] = {{"compaction", st.max_compaction_iterations},
+                         {"heat", st.max_heat_iterations},
+                         {"strength", st.max_strength_iterations},
+                         {"energy", st.max_energy_iterations},
+                         {"control", st.max_control_iterations}};
+  j["entropy_production"] = {{"total_kJ_gK", num(f.entropy_produced)},
+                             {"min_step_kJ_gK", num(st.min_entropy_production)},
+                             {"negative_steps", st.negative_entropy_steps}};
+  j["eos_unstable_steps"] = st.eos_unstable_steps;
+  j["energy_balance"] = {{"delta_e_kJ_g", num(s.balance.delta_e())},
+                         {"work_kJ_g", num(s.balance.work())},
+                         {"gross_work_kJ_g", num(s.balance.gross_work())},
+                         {"relative_error", num(s.balance.relative_error())}};
+  j["final"] = {{"t_s", num(seconds(f.t))},    {"rho_g_cm3", num(f.rho)},
+                {"theta", num(f.isv.theta)},   {"p_GPa", num(f.eos.mix.p)},
+                {"sigma11_GPa", num(sigma11)}, {"T1_K", num(f.eos.gas.T)},
+                {"T2_K", num(f.eos.solid.T)}};
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 std::string summary_text(const Summary& s) {
