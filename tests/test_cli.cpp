@@ -218,6 +218,15 @@ TEST(Cli, RangeWarningsOnceOutsideTheFittedRange) {
   }
 }
 
+TEST(Cli, HelpListsTheExitCodes) {
+  REQUIRE_CLI();
+  const CliRun run = ver("--help");
+  EXPECT_EQ(run.code, 0);
+  for (const char* text : {"--version", "Exit codes: 0 success", "2 bad command line",
+                           "4 output error", "5 interrupted by SIGINT/SIGTERM"})
+    EXPECT_NE(run.out.find(text), std::string::npos) << text << "\n" << run.out;
+}
+
 /// The command lines of README.md's indented code blocks that call the built tool or
 /// tools/plot_run.py, their trailing "# comment" removed, in file order.
 std::vector<std::string> readme_commands() {

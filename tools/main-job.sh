@@ -22,6 +22,7 @@ cmake --preset release >/dev/null
 cmake --build --preset release -j "${jobs}" --target ver_cli
 mkdir -p "${out}"
 ver=build/release/ver
+"${ver}" --version > "${out}/version.txt"  # the version and commit of the tool that made out/
 "${ver}" --vp-data data/VP_data params SAND > "${out}/params_SAND.json"
 "${ver}" --vp-data data/VP_data hugoniot SAND --kind pte > "${out}/hugoniot_pte_SAND.csv"
 "${ver}" --vp-data data/VP_data hugoniot SAND --kind solid > "${out}/hugoniot_solid_SAND.csv"
