@@ -87,7 +87,8 @@ def plot_1kms(base):
     fig, axes = plt.subplots(2, 2, figsize=(10.0, 6.5), sharex=True, sharey="row")
     found = False
     for c, (model, label) in enumerate(MODELS):
-        profiles = sorted(ps.glob.glob(os.path.join(base, model, "plate_1kms", "profile_*.csv")))
+        run_dir = os.path.join(base, model, "plate_1kms")
+        profiles = ps.checked_profiles(run_dir) if os.path.isdir(run_dir) else []
         cmap = plt.get_cmap("viridis")
         for k, path in enumerate(profiles[1:]):
             found = True
