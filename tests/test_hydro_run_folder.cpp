@@ -287,4 +287,13 @@ TEST(RunFolder, RangeWarningInTheSummaryOnceAndNotForAShippedDeck) {
   EXPECT_NE(r.out.find("warning: material sand, cell "), std::string::npos);
 }
 
+TEST(RunFolder, ShockSaysWhatToChangeOnACoarseMesh) {
+  const fs::path d = dir("coarse");
+  ASSERT_EQ(run("run " + kSand + " --out " + d.string() + " --cells 40 --quiet").code, 0);
+  const Result r = run("shock " + d.string());
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("layer thinner than 4 cells"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"hint\": \"refine the mesh (ver run --cells"), std::string::npos) << r.out;
+}
+
 }  // namespace
