@@ -72,6 +72,8 @@ TEST(PointCli, UniaxialStrainFromOptions) {
   EXPECT_NE(json.find("\"status\": \"ok\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"relative_error\": "), std::string::npos) << json;
   EXPECT_NE(json.find("\"rejected_substeps\": "), std::string::npos) << json;
+  EXPECT_NE(json.find("\"provenance\": {"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"command_line\": "), std::string::npos) << json;
 }
 
 TEST(PointCli, PathFileAndOverrides) {

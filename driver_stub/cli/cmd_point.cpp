@@ -16,6 +16,7 @@
 #include "driver_stub/point/path_file.hpp"
 #include "driver_stub/point/path_settings.hpp"
 #include "driver_stub/point/summary.hpp"
+#include "driver_stub/version.hpp"
 
 namespace ver::cli {
 
@@ -142,6 +143,9 @@ int run_point(const GlobalOptions& global, const PointOptions& o) {
   point::CsvWriter csv(out);
   point::Summary summary;
   summary.material = loaded.material.name;
+  summary.version = fmt::format("{} (commit {})", build_version(), build_commit());
+  summary.command_line = global.command_line;
+  summary.vp_data = loaded.file.string();
   summary.path = path.source;
   RangeWarnings range("point");
   const point::RowSink sink = [&](const point::Row& row) {

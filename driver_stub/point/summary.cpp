@@ -30,6 +30,9 @@ std::string summary_json(const Summary& s) {
   const double sigma11 = f.s[0] - f.eos.mix.p;
   Json j;
   j["material"] = s.material;
+  if (!s.version.empty())
+    j["provenance"] = {
+        {"version", s.version}, {"command_line", s.command_line}, {"vp_data", s.vp_data}};
   j["path"] = s.path;
   j["status"] = s.run.ok ? "ok" : "failed";
   j["error"] = s.run.error;

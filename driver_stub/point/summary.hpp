@@ -14,6 +14,10 @@ struct Summary {
   std::string path;  // file or "options"
   RunResult run;
   EnergyBalance balance;
+  // provenance (set by the tool; empty: not written)
+  std::string version;       // "0.1.0 (commit abc)"
+  std::string command_line;  // as called
+  std::string vp_data;       // the VP_data file of the material
 };
 
 std::string summary_json(const Summary& s);
