@@ -194,4 +194,81 @@ TEST(Cli, BadOptionsExitWithTwo) {
   }
 }
 
+TEST(Cli, RangeWarningsOnceOutsideTheFittedRange) {
+  REQUIRE_CLI();
+  const CliRun hot = ver("eos SAND --rho 0.4 -T 1e9");
+  EXPECT_EQ(hot.code, 0) << hot.err;
+  EXPECT_NE(hot.err.find("ver eos: warning: the state: T1 = 2e+09 K (gas) is outside the range "
+                         "the model was fitted for (T1 <= 1e+08 K"),
+            std::string::npos)
+      << hot.err;
+  const CliRun high = ver("hugoniot SAND --kind pte --pmax 1e4");
+  EXPECT_EQ(high.code, 0) << high.err;
+  const std::string above = "is outside the range the model was fitted for (p <= 60 GPa";
+  ASSERT_NE(high.err.find(above), std::string::npos) << high.err;
+  EXPECT_EQ(high.err.find(above), high.err.rfind(above)) << "warned twice: " << high.err;
+  EXPECT_NE(high.err.find("T2 = "), std::string::npos) << high.err;  // millions of K
+  // the main job's commands and the README's stay inside
+  for (const char* args : {"hugoniot SAND --kind pte", "hugoniot SAND --kind solid",
+                           "eos SAND --rho 0.4 -T 300", "eos SAND --rho 0.4 --energy 0.01 --pte",
+                           "point SAND --uniaxial-strain --rate 1e5 --to-density 2.0 -q"}) {
+    const CliRun r = ver(args);
+    EXPECT_EQ(r.code, 0) << args;
+    EXPECT_EQ(r.err.find("warning"), std::string::npos) << args << ": " << r.err;
+  }
+}
+
+TEST(Cli, HelpListsTheExitCodes) {
+  REQUIRE_CLI();
+  const CliRun run = ver("--help");
+  EXPECT_EQ(run.code, 0);
+  for (const char* text : {"--version", "Exit codes: 0 success", "2 bad command line",
+                           "4 output error", "5 interrupted by SIGINT/SIGTERM"})
+    EXPECT_NE(run.out.find(text), std::string::npos) << text << "\n" << run.out;
+}
+
+/// The command lines of README.md's indented code blocks that call the built tool or
+/// tools/plot_run.py, their trailing "# comment" removed, in file order.
+std::vector<std::string> readme_commands() {
+  std::ifstream in(VER_SOURCE_DIR "/README.md");
+  std::vector<std::string> out;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("    ", 0) != 0) continue;
+    std::string cmd = line.substr(line.find_first_not_of(' '));
+    if (cmd.rfind("build/release/ver ", 0) != 0 &&
+        cmd.rfind("/usr/bin/python3 tools/plot_run.py", 0) != 0)
+      continue;
+    if (const auto hash = cmd.find("  #"); hash != std::string::npos) cmd.resize(hash);
+    while (!cmd.empty() && cmd.back() == ' ') cmd.pop_back();
+    out.push_back(cmd);
+  }
+  return out;
+}
+
+TEST(Readme, EveryCommandRuns) {
+  // Each command as written, in a scratch folder holding `data` (a link to the project's),
+  // with build/release/ver standing for this build's tool and tools/ for the project's.
+  REQUIRE_CLI();
+  const std::vector<std::string> commands = readme_commands();
+  ASSERT_GE(commands.size(), 9u);
+  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "readme";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::filesystem::create_directory_symlink(VER_DATA_DIR, dir / "data");
+  for (std::string cmd : commands) {
+    SCOPED_TRACE(cmd);
+    const std::string tool = "build/release/ver ";
+    if (cmd.rfind(tool, 0) == 0)
+      cmd = fmt::format("'{}' {}", VER_CLI_PATH, cmd.substr(tool.size()));
+    const std::string tools = "tools/plot_run.py";
+    if (const auto at = cmd.find(tools); at != std::string::npos)
+      cmd.replace(at, tools.size(), VER_SOURCE_DIR "/tools/plot_run.py");
+    const std::string shell = fmt::format("cd '{}' && ( {} ) > /dev/null 2>&1", dir.string(), cmd);
+    const int status = std::system(shell.c_str());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
+  }
+  EXPECT_GT(std::filesystem::file_size(dir / "point.csv"), 1000u);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "run_plate_5kms" / "run.png"));
+}
+
 }  // namespace

@@ -10,11 +10,13 @@
 #include <vector>
 
 #include "driver_stub/cli/commands.hpp"
+#include "driver_stub/cli/fit_range.hpp"
 #include "driver_stub/point/csv.hpp"
 #include "driver_stub/point/integrator.hpp"
 #include "driver_stub/point/path_file.hpp"
 #include "driver_stub/point/path_settings.hpp"
 #include "driver_stub/point/summary.hpp"
+#include "driver_stub/version.hpp"
 
 namespace ver::cli {
 
@@ -135,15 +137,21 @@ int run_point(const GlobalOptions& global, const PointOptions& o) {
   std::ofstream file;
   if (!o.output.empty()) {
     file.open(o.output);
-    if (!file) throw UsageError(fmt::format("--output: cannot write '{}'", o.output));
+    if (!file) throw OutputError(fmt::format("ver point: --output: cannot write '{}'", o.output));
   }
   std::ostream& out = o.output.empty() ? std::cout : file;
   point::CsvWriter csv(out);
   point::Summary summary;
   summary.material = loaded.material.name;
+  summary.version = fmt::format("{} (commit {})", build_version(), build_commit());
+  summary.command_line = global.command_line;
+  summary.vp_data = loaded.file.string();
   summary.path = path.source;
+  RangeWarnings range("point");
   const point::RowSink sink = [&](const point::Row& row) {
     csv(row);
+    range.check(row.state->eos, loaded.material.eos.solid.rho0,
+                fmt::format("row {} (t = {:.6g} s)", row.index, row.state->t * 1e-5));
     summary.balance.add(point::balance_row(row));
   };
   summary.run = point::run_path(loaded.material, path, sink);
@@ -151,7 +159,7 @@ int run_point(const GlobalOptions& global, const PointOptions& o) {
 
   if (!o.summary.empty()) {
     std::ofstream json(o.summary);
-    if (!json) throw UsageError(fmt::format("--summary: cannot write '{}'", o.summary));
+    if (!json) throw OutputError(fmt::format("ver point: --summary: cannot write '{}'", o.summary));
     json << point::summary_json(summary);
   }
   if (!o.quiet || !summary.run.ok) fmt::print(stderr, "{}", point::summary_text(summary));
