@@ -64,7 +64,7 @@ CycleFailure attempt(Hydro& h, double dt) {
   if (CycleFailure f = update_energy(h); f.failed) return f;
   s.q = h.q_new;
   if (h.deck.control.mode == Mode::kEulerian)
-    if (CycleFailure f = remap(h, dt); f.failed) return f;
+    if (CycleFailure f = remap(h); f.failed) return f;
   if (CycleFailure f = finish_thermo(h); f.failed) return f;
   return check_state(h);
 }

@@ -30,6 +30,7 @@ struct Control {
   EnergyForm energy = EnergyForm::kCentred;
   int retries = 6;        // step cuts by 4 before a failing cycle stops the run
   double vf_min = 1e-10;  // Eulerian: smaller volume fractions are removed (and counted)
+  bool debar = true;      // Eulerian: the remap's kinetic-energy loss goes to internal energy
 };
 
 struct Mesh {

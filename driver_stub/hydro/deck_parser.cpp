@@ -72,10 +72,18 @@ void parse_control(std::string_view file, const Block& block, Control& c) {
       c.retries = static_cast<int>(in.integer(key, 0, 20));
     } else if (k == "vfmin") {
       c.vf_min = in.number(key, {0.0, 1e-3, true, false});
+    } else if (k == "debar") {
+      const Token& v = in.word(key);
+      if (v.lower == "on" || v.lower == "off") {
+        c.debar = v.lower == "on";
+      } else {
+        deck_fail(file, v.line, key.text,
+                  fmt::format("'{}' is not a switch (allowed: on, off)", v.text));
+      }
     } else {
       in.unknown(key, "control",
                  "tstop, cfl, mode, edit, progress, maxcycles, dtinit, dtmax, dtgrowth, qquad, "
-                 "qlin, block, threads, energy, retries, vfmin");
+                 "qlin, block, threads, energy, retries, vfmin, debar");
     }
   }
   if (!has_tstop) deck_fail(file, block.line, "tstop", "required in block 'control'");

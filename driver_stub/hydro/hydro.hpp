@@ -53,7 +53,7 @@ struct Hydro {
   BoundarySide left, right;
   // per-cell and per-node work arrays
   std::vector<double> v_old, v_new, sigma, q_new, accel, node_mass, u_half;
-  std::vector<double> delta, face_mass, node_momentum;  // remap: per face / node
+  std::vector<double> delta, face_mass, node_momentum, node_ke;  // remap: per face / node
   HostClocks clocks;  // wall time of the host materials' block calls (timing.json)
   int nmat() const { return static_cast<int>(materials.size()); }
   int cells() const { return state.cells; }

@@ -4,13 +4,14 @@
 
 #include <algorithm>
 
+#include "driver_stub/hydro/remap_energy.hpp"
 #include "driver_stub/hydro/remap_fluxes.hpp"
 #include "driver_stub/hydro/remap_momentum.hpp"
 #include "driver_stub/hydro/remap_partition.hpp"
 
 namespace ver::hydro {
 
-CycleFailure remap(Hydro& h, double /*dt*/) {
+CycleFailure remap(Hydro& h) {
   State& s = h.state;
   const int n = s.cells;
   for (int i = 0; i <= n; ++i) h.delta[i] = s.x[i] - s.x_fixed[i];
@@ -32,6 +33,7 @@ CycleFailure remap(Hydro& h, double /*dt*/) {
   finish_materials(h);
   s.x = s.x_fixed;
   finish_momentum(h);
+  return_kinetic_energy(h);
   return {};
 }
 

@@ -9,7 +9,9 @@
 namespace ver::hydro {
 
 /// Remaps state (moved grid x, velocities u, material fields) to state.x_fixed; boundary
-/// inflow and outflow are added to the balance.
-CycleFailure remap(Hydro& h, double dt);
+/// inflow and outflow are added to the balance; the kinetic energy the momentum remap removes
+/// goes back into the internal energy (`debar on`, remap_energy.hpp). The flux volumes are the
+/// faces' displacements of the step just taken, so the remap needs no time step.
+CycleFailure remap(Hydro& h);
 
 }  // namespace ver::hydro

@@ -8,7 +8,9 @@
 
 namespace ver::hydro {
 
-/// Before finish_materials: the Lagrangian node momenta and their fluxes (h.node_momentum).
+/// Before finish_materials: the Lagrangian node momenta and their fluxes (h.node_momentum), and
+/// in h.node_ke the node kinetic energies 0.5 M u^2 plus what the fluxes carry in (0.5 Phi
+/// u_face^2), less what they carry out, the boundary faces too.
 void momentum_fluxes(Hydro& h);
 
 /// After finish_materials: u = momentum / new node mass (0 on nodes without mass).

@@ -15,7 +15,7 @@ namespace ver::hydro {
 namespace {
 
 constexpr char kMagic[8] = {'V', 'E', 'R', 'H', 'Y', 'D', 'R', 'O'};
-constexpr std::uint32_t kFormat = 1;
+constexpr std::uint32_t kFormat = 2;  // 2: the remap's kinetic-energy terms
 
 class Writer {
  public:

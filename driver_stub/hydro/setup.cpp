@@ -189,7 +189,8 @@ Hydro make_hydro(Deck deck, const std::string& vp_file) {
   }
   for (auto* a : {&h.v_old, &h.v_new, &h.sigma, &h.q_new})
     a->assign(static_cast<std::size_t>(n), 0.0);
-  for (auto* a : {&h.accel, &h.node_mass, &h.u_half, &h.delta, &h.face_mass, &h.node_momentum})
+  for (auto* a :
+       {&h.accel, &h.node_mass, &h.u_half, &h.delta, &h.face_mass, &h.node_momentum, &h.node_ke})
     a->assign(s.x.size(), 0.0);
   check_ver_density(h);
 

@@ -33,6 +33,9 @@ struct Balance {
   double mass_in = 0.0, mass_out = 0.0, mass_removed = 0.0;
   double energy_in = 0.0, energy_out = 0.0, energy_removed = 0.0;  // internal + kinetic
   double boundary_work = 0.0;  // work of the boundary tractions on the mesh, erg/cm2
+  // Eulerian: the kinetic energy the momentum remap removed, and the part of it given back to
+  // the internal energy (`debar on`; not a balance term: kinetic turned into internal energy)
+  double remap_ke_loss = 0.0, remap_ke_returned = 0.0;
 };
 
 /// Counters for the summary.
