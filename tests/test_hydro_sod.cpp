@@ -1,5 +1,6 @@
 // Sod's shock tube in both modes: the L1 error of the density against the exact solution falls
-// with resolution; mass is conserved to round-off; the total energy balance is small.
+// with resolution; mass is conserved to round-off; the total energy balance is small (Eulerian:
+// with DeBar's correction, tests/test_hydro_remap_energy.cpp).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -52,7 +53,7 @@ TEST_P(Sod, L1ErrorFallsWithResolution) {
     EXPECT_LT(err, 0.8 * previous) << cells;
     EXPECT_LT(err, 0.02);
     EXPECT_LT(std::abs(dm), 1e-13);
-    EXPECT_LT(std::abs(de), 2e-3);
+    EXPECT_LT(std::abs(de), 2.5e-4);  // Eulerian: the remap returns its kinetic-energy loss
     previous = err;
   }
 }
