@@ -10,7 +10,7 @@ For every speed U of data/decks/flyer_<U>kms.in: the Lagrangian deck (flyer_<U>k
 0.00125 cm). Runs one `ver run` at a time and skips a run whose summary.json says completed (so
 a background job can run them and a later call makes the table). --set KEY=VALUE adds control
 keys to the Eulerian decks (e.g. debar=off), written to OUT/decks/; --tag names that variant's
-folder (OUT/eulerian_<tag>/).
+folder (OUT/eulerian_<tag>/); the plot adds the first run of OUT/eulerian_off/ where it exists.
 
 Measures on the LAST profile of each run, the sand (material `sand`) only:
   jump    the reference's mean sand density over its shocked layer (cells above rho0 + 10 % of
@@ -203,12 +203,17 @@ def plot(results, png):
         for r, c in zip(res["eulerian"], ["tab:red", "tab:orange", "tab:blue"]):
             s = r["sand"]
             ax.plot(s.x, s.rho, "-", color=c, lw=1.0, label=f"Eulerian {r['dx']:.5g} cm")
+        if res.get("off") is not None:
+            s = res["off"]
+            ax.plot(s.x, s.rho, "--", color="grey", lw=1.0, label="Eulerian 0.005 cm, debar off")
         lo, hi = res["eulerian"][0]["m"]["interval"]
         ax.set_xlim(lo - 0.05 * (hi - lo), hi + 0.1 * (hi - lo))
         ax.set_title(f"{speed.replace('p', '.')} km/s, t = {res['t'] * 1e6:.3g} us")
         ax.set_xlabel("x (cm)")
         ax.set_ylabel("sand density (g/cm3)")
         ax.legend(fontsize=8)
+    for ax in list(axes.flat)[len(results):]:
+        ax.set_visible(False)
     fig.tight_layout()
     fig.savefig(png, dpi=110)
     print(f"wrote {png}")
@@ -286,6 +291,8 @@ def main(argv):
             )
         else:
             res["self_order"] = float("nan")
+        off = os.path.join(args.out, "eulerian_off", f"flyer_{speed}kms_c{eul_runs[0][1]}")
+        res["off"] = Sand(last_profile(off), False) if completed(off) and not args.tag else None
         results[speed] = res
     text = table(args, results)
     print(text)
