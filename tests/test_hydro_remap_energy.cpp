@@ -85,7 +85,7 @@ RemapEnergy one_remap(Hydro& h, double t, bool debar) {
   RemapEnergy r;
   r.before = total_energy(h) + boundary_terms(h);
   const double loss0 = s.balance.remap_ke_loss;
-  EXPECT_FALSE(ver::hydro::remap(h).failed);
+  EXPECT_FALSE(ver::hydro::remap(h, dt).failed);
   r.after = total_energy(h) + boundary_terms(h);
   r.loss = s.balance.remap_ke_loss - loss0;
   return r;

@@ -10,6 +10,7 @@
 #include "driver_stub/hydro/kick.hpp"
 #include "driver_stub/hydro/lagrange.hpp"
 #include "driver_stub/hydro/remap.hpp"
+#include "driver_stub/hydro/remap_energy.hpp"
 #include "driver_stub/hydro/thermo.hpp"
 #include "driver_stub/hydro/tracers.hpp"
 
@@ -64,8 +65,9 @@ CycleFailure attempt(Hydro& h, double dt) {
   if (CycleFailure f = update_energy(h); f.failed) return f;
   s.q = h.q_new;
   if (h.deck.control.mode == Mode::kEulerian)
-    if (CycleFailure f = remap(h); f.failed) return f;
+    if (CycleFailure f = remap(h, dt); f.failed) return f;
   if (CycleFailure f = finish_thermo(h); f.failed) return f;
+  if (h.deck.control.mode == Mode::kEulerian && h.deck.control.debar) centre_remap_energy(h, dt);
   return check_state(h);
 }
 

@@ -54,7 +54,8 @@ struct Hydro {
   // per-cell and per-node work arrays
   std::vector<double> v_old, v_new, sigma, q_new, accel, node_mass, u_half;
   std::vector<double> delta, face_mass, node_momentum, node_ke;  // remap: per face / node
-  HostClocks clocks;  // wall time of the host materials' block calls (timing.json)
+  std::vector<double> power_lagrange;  // remap: sigma du of the Lagrangian cells at n+1
+  HostClocks clocks;                   // wall time of the host materials' block calls (timing.json)
   int nmat() const { return static_cast<int>(materials.size()); }
   int cells() const { return state.cells; }
   int nblk() const { return deck.control.block; }

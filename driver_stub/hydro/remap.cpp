@@ -11,7 +11,7 @@
 
 namespace ver::hydro {
 
-CycleFailure remap(Hydro& h) {
+CycleFailure remap(Hydro& h, double dt) {
   State& s = h.state;
   const int n = s.cells;
   for (int i = 0; i <= n; ++i) h.delta[i] = s.x[i] - s.x_fixed[i];
@@ -27,6 +27,7 @@ CycleFailure remap(Hydro& h) {
       return f;
     }
   }
+  if (h.deck.control.debar) lagrangian_stress_power(h, dt);
   partition_fluxes(h);
   material_fluxes(h);
   momentum_fluxes(h);

@@ -10,8 +10,8 @@ namespace ver::hydro {
 
 /// Remaps state (moved grid x, velocities u, material fields) to state.x_fixed; boundary
 /// inflow and outflow are added to the balance; the kinetic energy the momentum remap removes
-/// goes back into the internal energy (`debar on`, remap_energy.hpp). The flux volumes are the
-/// faces' displacements of the step just taken, so the remap needs no time step.
-CycleFailure remap(Hydro& h);
+/// goes back into the internal energy (`debar on`, remap_energy.hpp), and the stress power of
+/// the Lagrangian state at n+1 is kept for centre_remap_energy (dt: the step just taken).
+CycleFailure remap(Hydro& h, double dt);
 
 }  // namespace ver::hydro

@@ -20,4 +20,18 @@ namespace ver::hydro {
 /// take its share: that part is counted as removed energy.
 void return_kinetic_energy(Hydro& h);
 
+/// The remap's time centring (`debar on`): the remap moves the half-step velocities u(n+1/2),
+/// the energy balance measures 0.5 M u^2 at n+1 with u(n+1/2) + dt/2 a(n+1), and the Lagrangian
+/// step's work telescopes with the Lagrangian state's a(n+1), not the remapped state's; per
+/// step that leaves dt/2 sum_j (sigma_j du_j)(remapped) - (sigma_j du_j)(Lagrangian) of kinetic
+/// energy unaccounted. Before the remap: the Lagrangian cells' sigma du at n+1 (sigma with
+/// p(n+1) from the energy step's linearisation p* + (dp/de)(e - e*), the deviator at n+1, q of
+/// the step) into h.power_lagrange.
+void lagrangian_stress_power(Hydro& h, double dt);
+
+/// After the end-of-cycle thermodynamics: each cell's share dt/2 (sigma du (remapped) -
+/// sigma du (Lagrangian)) goes into its internal energy (materials by mass). The EOS values of
+/// the cell are those before this small change until the next cycle's predictor.
+void centre_remap_energy(Hydro& h, double dt);
+
 }  // namespace ver::hydro

@@ -192,6 +192,7 @@ Hydro make_hydro(Deck deck, const std::string& vp_file) {
   for (auto* a :
        {&h.accel, &h.node_mass, &h.u_half, &h.delta, &h.face_mass, &h.node_momentum, &h.node_ke})
     a->assign(s.x.size(), 0.0);
+  h.power_lagrange.assign(static_cast<std::size_t>(n), 0.0);
   check_ver_density(h);
 
   std::vector<double> momentum(static_cast<std::size_t>(n), 0.0);
