@@ -265,7 +265,11 @@ def main(argv):
         return 0
     results = {}
     for speed, lag_deck, lag_run, eul_deck, eul_runs in plan:
-        if not completed(lag_run) or not all(completed(d) for d, _ in eul_runs):
+        missing = [d for d, _ in eul_runs if not completed(d)]
+        for d in missing:
+            print(f"{speed} km/s: {os.path.basename(d)} missing or failed, left out")
+        eul_runs = [r for r in eul_runs if r[0] not in missing]
+        if not completed(lag_run) or not eul_runs:
             print(f"{speed} km/s: runs missing or failed, skipped")
             continue
         x_sand0 = flyer_length(speed)
@@ -282,7 +286,7 @@ def main(argv):
                 {"sand": s, "cells": cells, "dx": length / cells, "m": metrics(ref, s, x_sand0),
                  "energy": energy_error(d)}
             )
-        if len(eul_runs) >= 3:
+        if len(eul_runs) >= 3 and len(factors) >= 3:
             e1, e2, e3 = (r["sand"] for r in res["eulerian"][-3:])
             lo, hi = res["eulerian"][-1]["m"]["interval"]
             xs = np.linspace(lo, hi, 4000)
