@@ -3,7 +3,7 @@
 // the boundary) to round-off, in Sod's tube and in a copper flyer on VER sand, mixed cells and
 // void included; with `debar off` the same remap loses exactly the kinetic energy the summary
 // reports and changes nothing else (masses, momenta: bit for bit); on the runs the correction
-// closes most of the energy balance.
+// closes most of the energy balance, and with its time centring all of it for one material.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -142,6 +142,42 @@ TEST(HydroRemapEnergy, CorrectionClosesMostOfTheRunsBalance) {
               sod_off, cu_on, cu_off);
   EXPECT_LT(std::abs(sod_on), 0.25 * std::abs(sod_off));
   EXPECT_LT(std::abs(cu_on), 0.1 * std::abs(cu_off));
+}
+
+/// Copper on copper at 9 km/s (inflow, one material: no mixed cell, no void), 200 cells.
+std::string copper_deck(const std::string& control) {
+  return R"(
+control
+  tstop = 1.0e-06  cfl = 0.3  qlin = 0.1  mode = eulerian  )" +
+         control + R"(
+endcontrol
+mesh
+  x0 = 0.0  x1 = 4.0  cells = 200
+endmesh
+eos
+  mat1 mgrun copper
+endeos
+diatom
+  package flyer
+    material 1  x 0.0 1.5  density 8.93  velocity 9.0e5
+  endpackage
+  package target
+    material 1  x 1.5 4.0  density 8.93
+  endpackage
+enddiatom
+boundary
+  left inflow material 1 density 8.93 velocity 9.0e5
+  right free
+endboundary
+)";
+}
+
+TEST(HydroRemapEnergy, TimeCentringClosesTheBalanceOfOneMaterial) {
+  const double on = run_balance(copper_deck(""), 1e-6);
+  const double off = run_balance(copper_deck("debar = off"), 1e-6);
+  std::printf("copper on copper, 9 km/s: energy balance %.2e, debar off %.2e\n", on, off);
+  EXPECT_LT(std::abs(on), 1e-6);  // measured -2.6e-7
+  EXPECT_GT(std::abs(off), 1e-2);
 }
 
 TEST(HydroRemapEnergy, DeckSwitchIsCheckedAndDefaultsOn) {
