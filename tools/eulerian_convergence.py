@@ -207,7 +207,7 @@ def plot(results, png):
             s = res["off"]
             ax.plot(s.x, s.rho, "--", color="grey", lw=1.0, label="Eulerian 0.005 cm, debar off")
         lo, hi = res["eulerian"][0]["m"]["interval"]
-        ax.set_xlim(lo - 0.05 * (hi - lo), hi + 0.1 * (hi - lo))
+        ax.set_xlim(lo - 0.05 * (hi - lo), hi + 0.4 * (hi - lo))
         ax.set_title(f"{speed.replace('p', '.')} km/s, t = {res['t'] * 1e6:.3g} us")
         ax.set_xlabel("x (cm)")
         ax.set_ylabel("sand density (g/cm3)")
