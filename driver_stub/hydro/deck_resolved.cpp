@@ -75,6 +75,7 @@ std::string control_block(const Control& c) {
   line("energy", c.energy == EnergyForm::kExplicit ? "explicit" : "centred");
   line("retries", fmt::format("{}", c.retries));
   line("vfmin", num(c.vf_min));
+  line("debar", c.debar ? "on" : "off");
   return out + "endcontrol\n";
 }
 

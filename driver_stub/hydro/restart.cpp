@@ -15,7 +15,7 @@ namespace ver::hydro {
 namespace {
 
 constexpr char kMagic[8] = {'V', 'E', 'R', 'H', 'Y', 'D', 'R', 'O'};
-constexpr std::uint32_t kFormat = 2;  // 2: the run id
+constexpr std::uint32_t kFormat = 3;  // 2: the run id; 3: the remap's kinetic-energy terms
 
 class Writer {
  public:
