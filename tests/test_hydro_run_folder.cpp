@@ -289,10 +289,12 @@ TEST(RunFolder, RangeWarningInTheSummaryOnceAndNotForAShippedDeck) {
 
 TEST(RunFolder, ShockSaysWhatToChangeOnACoarseMesh) {
   const fs::path d = dir("coarse");
-  ASSERT_EQ(run("run " + kSand + " --out " + d.string() + " --cells 40 --quiet").code, 0);
+  // 48 cells: the shocked layer of the last profile is too coarse to hold a pure core cell
+  // (with 40 or fewer the front has already left the sand; from 80 on a state is found)
+  ASSERT_EQ(run("run " + kSand + " --out " + d.string() + " --cells 48 --quiet").code, 0);
   const Result r = run("shock " + d.string());
   EXPECT_EQ(r.code, 3) << r.out;
-  EXPECT_NE(r.out.find("layer thinner than 4 cells"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no pure cell in the layer's core"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"hint\": \"refine the mesh (ver run --cells"), std::string::npos) << r.out;
 }
 
