@@ -26,6 +26,22 @@ include(CMakePackageConfigHelpers)
 find_package(fmt REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+# ---- generated files: the ABI's C header, its Fortran module and the C++ views of the extra
+# variables, written from the tables (isv/table.hpp, abi/dc_table.hpp, ep_module/vp_keys.hpp,
+# vp_options.hpp) by a generator built first (docs/abi.md section 10).
+add_executable(ver_abi_gen abi/gen/ver_abi_gen.cpp)
+target_include_directories(ver_abi_gen PRIVATE ${PROJECT_SOURCE_DIR})
+ver_set_warnings(ver_abi_gen)
+set(VER_GENERATED_DIR "${PROJECT_BINARY_DIR}/generated")
+set(VER_ABI_HEADER "${VER_GENERATED_DIR}/abi/ver_abi.h")
+set(VER_ABI_MODULE "${VER_GENERATED_DIR}/abi/ver_abi.f90")
+set(VER_ISV_VIEWS "${VER_GENERATED_DIR}/isv/views.hpp")
+add_custom_command(OUTPUT ${VER_ABI_HEADER} ${VER_ABI_MODULE} ${VER_ISV_VIEWS}
+  COMMAND ver_abi_gen "${PROJECT_SOURCE_DIR}" "${VER_GENERATED_DIR}"
+  DEPENDS ver_abi_gen abi/ver_abi.h.in abi/ver_abi.f90.in
+  COMMENT "Generating ver_abi.h, ver_abi.f90 and isv/views.hpp from the tables")
+add_custom_target(ver_generated DEPENDS ${VER_ABI_HEADER} ${VER_ABI_MODULE} ${VER_ISV_VIEWS})
+
 # ---- the library: one object set, built as shared (ver::ver) and static (ver::ver_static)
 set(VER_MODULES common eos_module ep_module isv abi)
 set(VER_SOURCES "")
@@ -37,8 +53,10 @@ foreach(module IN LISTS VER_MODULES)
   list(APPEND VER_HEADERS ${module_headers})
 endforeach()
 
-add_library(ver_objects OBJECT ${VER_SOURCES})
+add_library(ver_objects OBJECT ${VER_SOURCES} ${VER_ABI_HEADER} ${VER_ISV_VIEWS})
+add_dependencies(ver_objects ver_generated)
 target_include_directories(ver_objects PUBLIC
+  $<BUILD_INTERFACE:${VER_GENERATED_DIR}>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ver>)
 target_link_libraries(ver_objects PUBLIC fmt::fmt Eigen3::Eigen)
@@ -47,7 +65,9 @@ ver_set_warnings(ver_objects)
 add_library(ver SHARED $<TARGET_OBJECTS:ver_objects>)
 add_library(ver_static STATIC $<TARGET_OBJECTS:ver_objects>)
 foreach(lib ver ver_static)
+  add_dependencies(${lib} ver_generated)
   target_include_directories(${lib} PUBLIC
+    $<BUILD_INTERFACE:${VER_GENERATED_DIR}>
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ver>)
   target_link_libraries(${lib} PUBLIC fmt::fmt Eigen3::Eigen)
@@ -98,7 +118,8 @@ foreach(header IN LISTS VER_HEADERS)
 endforeach()
 install(FILES data/VP_data DESTINATION ${CMAKE_INSTALL_DATADIR}/ver)
 # The Fortran-ABI hooks: the C header and the Fortran module source (compiled by the host).
-install(FILES abi/ver_abi.h abi/ver_abi.f90 DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ver/abi)
+install(FILES ${VER_ABI_HEADER} ${VER_ABI_MODULE} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ver/abi)
+install(FILES ${VER_ISV_VIEWS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ver/isv)
 install(EXPORT verTargets NAMESPACE ver:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ver)
 configure_package_config_file(cmake/verConfig.cmake.in
   "${PROJECT_BINARY_DIR}/verConfig.cmake"

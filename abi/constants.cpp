@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "abi/dc_table.hpp"
 #include "isv/host_units.hpp"
 
 namespace ver::abi {
@@ -12,29 +13,11 @@ namespace {
 using isv::host_factor;
 namespace host = isv::host;
 
-// The private section of DC, model units, in this order from VER_DC_PRIVATE on.
-enum Private : int {
-  kRho0g,
-  kCvg,
-  kCInit,
-  kThetaInit,
-  kK,
-  kG,
-  kPoisson,
-  kEdot1,
-  kEdot2,
-  kTau0C,
-  kD0C,
-  kTau0T,
-  kD0T,
-  kFitForm,
-  kPrivateCount
-};
-static_assert(static_cast<int>(VER_DC_PRIVATE) + static_cast<int>(kPrivateCount) - 1 == VER_NDC);
+using dc_table::kRows;
 
-constexpr std::size_t priv(Private p) {
-  return at(VER_DC_PRIVATE) + static_cast<std::size_t>(p);
-}
+// The generated header and the tables it was generated from.
+static_assert(kDcCount == VER_NDC && kDcPrivate == VER_DC_PRIVATE);
+constexpr std::size_t kPrivateCount = static_cast<std::size_t>(dc_table::private_count());
 
 static_assert(static_cast<std::size_t>(VER_NUI) == kKeyCount + kOptionCount);
 static_assert(VER_UI_STRENGTH - 1 == kKeyCount + static_cast<int>(OptionKey::STRENGTH) &&
@@ -83,42 +66,16 @@ GcArray make_gc(const Material& m) {
 }
 
 DcArray make_dc(const Material& m, const double* ui, double cs_init) {
-  const DerivedConstants& d = m.dc;
   DcArray dc{};
   dc[at(VER_DC_LAYOUT)] = VER_LAYOUT_TAG;
-  dc[at(VER_DC_RHO0)] = m.input[Key::RHO];
-  dc[at(VER_DC_RHO0G)] = d.rho0g;
-  dc[at(VER_DC_RHO0S)] = m.input[Key::RHOS];
-  dc[at(VER_DC_CVG)] = d.cvg * host::kSpecificEntropy.to_host;
-  dc[at(VER_DC_CVS)] = m.input[Key::CVS] * host::kSpecificEntropy.to_host;
-  dc[at(VER_DC_C_INIT)] = d.c_init;
-  dc[at(VER_DC_THETA_INIT)] = d.theta_init;
-  dc[at(VER_DC_BULK)] = d.K * host::kPressure.to_host;
-  dc[at(VER_DC_SHEAR)] = d.G * host::kPressure.to_host;
-  dc[at(VER_DC_POISSON)] = d.poisson;
-  dc[at(VER_DC_EDOT1)] = d.edot1 * host::kStrainRate.to_host;
-  dc[at(VER_DC_EDOT2)] = d.edot2 * host::kStrainRate.to_host;
-  dc[at(VER_DC_TAU0_C)] = d.compression.tau0 * host::kTime.to_host;
-  dc[at(VER_DC_D0_C)] = d.compression.D0 * host::kPressure.to_host;
-  dc[at(VER_DC_TAU0_T)] = d.tension.tau0 * host::kTime.to_host;
-  dc[at(VER_DC_D0_T)] = d.tension.D0 * host::kPressure.to_host;
-  const double form = d.fit_form == YieldFitForm::kSelfConsistent ? 1.0 : 0.0;
-  dc[at(VER_DC_FIT_FORM)] = form;
-  dc[at(VER_DC_CS_INIT)] = cs_init * host::kVelocity.to_host;
-  dc[priv(kRho0g)] = d.rho0g;
-  dc[priv(kCvg)] = d.cvg;
-  dc[priv(kCInit)] = d.c_init;
-  dc[priv(kThetaInit)] = d.theta_init;
-  dc[priv(kK)] = d.K;
-  dc[priv(kG)] = d.G;
-  dc[priv(kPoisson)] = d.poisson;
-  dc[priv(kEdot1)] = d.edot1;
-  dc[priv(kEdot2)] = d.edot2;
-  dc[priv(kTau0C)] = d.compression.tau0;
-  dc[priv(kD0C)] = d.compression.D0;
-  dc[priv(kTau0T)] = d.tension.tau0;
-  dc[priv(kD0T)] = d.tension.D0;
-  dc[priv(kFitForm)] = form;
+  const DcSource source{m.input, m.dc, cs_init};
+  std::size_t private_slot = at(VER_DC_PRIVATE);
+  for (std::size_t i = 0; i < kRows.size(); ++i) {
+    const DcRow& row = kRows[i];
+    const double value = row.value(source);
+    dc[at(dc_table::kFirstRow) + i] = value * host_factor(row.dimension).to_host;
+    if (row.restore != nullptr) dc[private_slot++] = value;
+  }
   dc[at(VER_DC_CHECKSUM)] = checksum(ui, dc.data());
   return dc;
 }
@@ -148,7 +105,7 @@ double checksum(const double* ui, const double* dc) {
     h ^= h >> 29;
   };
   for (std::size_t i = 0; i < VER_NUI; ++i) mix(ui[i]);
-  for (int p = 0; p < kPrivateCount; ++p) mix(dc[priv(static_cast<Private>(p))]);
+  for (std::size_t p = 0; p < kPrivateCount; ++p) mix(dc[at(VER_DC_PRIVATE) + p]);
   std::uint64_t h = 0;
   for (std::uint64_t l : lane) h = (h ^ l) * 0x100000001b3ULL;
   return static_cast<double>(h >> 16);  // 48 bits: exact in a double
@@ -179,19 +136,9 @@ bool rebuild(const double* ui, const double* gc, const double* dc, Rebuilt& out,
   out.levels = m.options.levels;
   for (std::size_t i = 0; i < kKeyCount; ++i) m.input.ui[i] = ui[i];
   m.gc = global_constants(m.input);
-  DerivedConstants& d = m.dc;
-  d.rho0g = dc[priv(kRho0g)];
-  d.cvg = dc[priv(kCvg)];
-  d.c_init = dc[priv(kCInit)];
-  d.theta_init = dc[priv(kThetaInit)];
-  d.K = dc[priv(kK)];
-  d.G = dc[priv(kG)];
-  d.poisson = dc[priv(kPoisson)];
-  d.edot1 = dc[priv(kEdot1)];
-  d.edot2 = dc[priv(kEdot2)];
-  d.compression = RelaxationFit{dc[priv(kTau0C)], dc[priv(kD0C)]};
-  d.tension = RelaxationFit{dc[priv(kTau0T)], dc[priv(kD0T)]};
-  d.fit_form = dc[priv(kFitForm)] == 1.0 ? YieldFitForm::kSelfConsistent : YieldFitForm::kAsPrinted;
+  std::size_t private_slot = at(VER_DC_PRIVATE);
+  for (const DcRow& row : kRows)
+    if (row.restore != nullptr) row.restore(m.dc, dc[private_slot++]);
   m.eos = eos_constants(m.input, m.gc, m.dc);
   return true;
 }

@@ -14,7 +14,7 @@
 #include "abi/messages.hpp"
 #include "abi/ver_abi.h"
 #include "eos_module/mixture.hpp"
-#include "isv/convert.hpp"
+#include "isv/views.hpp"
 #include "isv/host_units.hpp"
 
 namespace {

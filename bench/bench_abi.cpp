@@ -25,7 +25,7 @@
 #include "eos_module/mixture.hpp"
 #include "ep_module/material.hpp"
 #include "ep_module/update.hpp"
-#include "isv/convert.hpp"
+#include "isv/views.hpp"
 #include "isv/host_units.hpp"
 
 namespace {

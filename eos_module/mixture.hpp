@@ -5,18 +5,12 @@
 #include "eos_module/deviator.hpp"
 #include "eos_module/potential.hpp"
 #include "eos_module/status.hpp"
+#include "isv/views.hpp"
 
 namespace ver::eos {
 
-/// The 13 thermodynamic extra variables of the EOS group, in ISV order:
-/// ER(5) = e_ij, CRMS = c, RTET = theta, XIR = chi, LMR(5) = lambda_ij.
-struct MixtureIsv {
-  Deviator5 e{};
-  double c = 0.0;
-  double theta = 0.0;
-  double chi = 0.0;
-  Deviator5 lambda{};
-};
+// eos::MixtureIsv, the 13 thermodynamic extra variables of the EOS group (e, c, theta, chi,
+// lambda), is generated from the table isv/table.hpp into isv/views.hpp.
 
 /// Phase variables of eq. 6 at mixture density rho and entropy S.
 struct PhaseSplit {

@@ -11,23 +11,15 @@
 #include "ep_module/material.hpp"
 #include "ep_module/model_levels.hpp"
 #include "ep_module/strength.hpp"
+#include "isv/views.hpp"
 
 namespace ver {
 
 /// Symmetric tensor in the ABI's 6-component order 11, 22, 33, 12, 23, 31.
 using Sym6 = std::array<double, 6>;
 
-/// The 15 CE extra variables (SPEC section 4): E(5), CMS, TET, XI, LM(5), RHOO, ENT.
-struct CeIsv {
-  eos::Deviator5 e{};       // specific strain deviator e_ij, cm3/g
-  double c = 0.0;           // gas mass concentration
-  double theta = 0.0;       // gas volume concentration
-  double chi = 0.0;         // entropy disequilibrium, (km/s)^2/K
-  eos::Deviator5 lambda{};  // strain imbalance lambda_ij, cm3/g
-  double rho_old = 0.0;     // RHOO: density at the start of the cycle, g/cm3
-  double S_old = 0.0;       // ENT: mixture entropy at the start of the cycle, (km/s)^2/K
-};
-inline constexpr int kCeIsvCount = 15;
+// CeIsv, the 15 CE extra variables (eos::MixtureIsv's 13, then rho_old and S_old), is
+// generated from the table isv/table.hpp into isv/views.hpp.
 
 struct CellInput {
   Sym6 D{};              // half-step symmetric velocity gradient, 1/(10 us)

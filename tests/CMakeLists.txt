@@ -26,6 +26,11 @@ foreach(source IN LISTS test_sources)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# The generator test reruns the generator and compares its output with the build's.
+target_compile_definitions(test_abi_layout PRIVATE VER_ABI_GEN="$<TARGET_FILE:ver_abi_gen>"
+  VER_GENERATED_DIR="${VER_GENERATED_DIR}")
+add_dependencies(test_abi_layout ver_abi_gen)
+
 # The ABI's threaded test uses std::thread; the Fortran test program (when gfortran exists).
 find_package(Threads REQUIRED)
 target_link_libraries(test_abi_threads PRIVATE Threads::Threads)

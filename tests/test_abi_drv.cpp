@@ -9,7 +9,7 @@
 #include "abi/ver_abi.h"
 #include "ep_module/material.hpp"
 #include "ep_module/update.hpp"
-#include "isv/convert.hpp"
+#include "isv/views.hpp"
 #include "isv/host_units.hpp"
 #include "tests/abi_fixture.hpp"
 

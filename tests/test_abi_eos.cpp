@@ -9,7 +9,7 @@
 #include "abi/ver_abi.h"
 #include "eos_module/mixture.hpp"
 #include "ep_module/material.hpp"
-#include "isv/convert.hpp"
+#include "isv/views.hpp"
 #include "isv/host_units.hpp"
 #include "tests/abi_fixture.hpp"
 

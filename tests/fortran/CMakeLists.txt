@@ -8,10 +8,11 @@ endif()
 enable_language(Fortran)
 
 add_executable(test_abi_fortran
-  ${PROJECT_SOURCE_DIR}/abi/ver_abi.f90 test_abi.f90 legacy_host.f90 core_ref.cpp)
+  ${VER_ABI_MODULE} test_abi.f90 legacy_host.f90 core_ref.cpp)
 set_target_properties(test_abi_fortran PROPERTIES
   Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/modules)
 target_link_libraries(test_abi_fortran PRIVATE ver_static)
+add_dependencies(test_abi_fortran ver_generated)
 target_compile_options(test_abi_fortran PRIVATE
   $<$<COMPILE_LANGUAGE:Fortran>:-std=f2018 -Wall -Wextra -Wconversion -Wno-compare-reals -pedantic -fimplicit-none>
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
