@@ -35,42 +35,45 @@ ver_set_warnings(ver_abi_gen)
 set(VER_GENERATED_DIR "${PROJECT_BINARY_DIR}/generated")
 set(VER_ABI_HEADER "${VER_GENERATED_DIR}/abi/ver_abi.h")
 set(VER_ABI_MODULE "${VER_GENERATED_DIR}/abi/ver_abi.f90")
+set(VER_ISV_STATE "${VER_GENERATED_DIR}/isv/state.hpp")
 set(VER_ISV_VIEWS "${VER_GENERATED_DIR}/isv/views.hpp")
-add_custom_command(OUTPUT ${VER_ABI_HEADER} ${VER_ABI_MODULE} ${VER_ISV_VIEWS}
+add_custom_command(OUTPUT ${VER_ABI_HEADER} ${VER_ABI_MODULE} ${VER_ISV_STATE} ${VER_ISV_VIEWS}
   COMMAND ver_abi_gen "${PROJECT_SOURCE_DIR}" "${VER_GENERATED_DIR}"
   DEPENDS ver_abi_gen abi/ver_abi.h.in abi/ver_abi.f90.in
   COMMENT "Generating ver_abi.h, ver_abi.f90 and isv/views.hpp from the tables")
-add_custom_target(ver_generated DEPENDS ${VER_ABI_HEADER} ${VER_ABI_MODULE} ${VER_ISV_VIEWS})
+add_custom_target(ver_generated
+  DEPENDS ${VER_ABI_HEADER} ${VER_ABI_MODULE} ${VER_ISV_STATE} ${VER_ISV_VIEWS})
 
 # ---- the library: one object set, built as shared (ver::ver) and static (ver::ver_static)
-set(VER_MODULES common eos_module ep_module isv abi)
+set(VER_MODULES common eos_module ep_module isv abi api)
 set(VER_SOURCES "")
-set(VER_HEADERS "")
 foreach(module IN LISTS VER_MODULES)
   file(GLOB module_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/${module}/*.cpp")
-  file(GLOB module_headers CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/${module}/*.hpp")
   list(APPEND VER_SOURCES ${module_sources})
-  list(APPEND VER_HEADERS ${module_headers})
 endforeach()
 
-add_library(ver_objects OBJECT ${VER_SOURCES} ${VER_ABI_HEADER} ${VER_ISV_VIEWS})
+add_library(ver_objects OBJECT ${VER_SOURCES} ${VER_ABI_HEADER} ${VER_ISV_STATE} ${VER_ISV_VIEWS})
 add_dependencies(ver_objects ver_generated)
 target_include_directories(ver_objects PUBLIC
   $<BUILD_INTERFACE:${VER_GENERATED_DIR}>
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ver>)
-target_link_libraries(ver_objects PUBLIC fmt::fmt Eigen3::Eigen)
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+# fmt (header-only, so that neither libver.so nor libver.a needs libfmt) and Eigen are the
+# library's own business: nothing of them reaches the installed package.
+target_link_libraries(ver_objects PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only>
+  $<BUILD_INTERFACE:Eigen3::Eigen>)
 ver_set_warnings(ver_objects)
 
 add_library(ver SHARED $<TARGET_OBJECTS:ver_objects>)
 add_library(ver_static STATIC $<TARGET_OBJECTS:ver_objects>)
 foreach(lib ver ver_static)
   add_dependencies(${lib} ver_generated)
+  # In the build tree the project's own targets (driver_stub, tests, bench, fuzz) see every
+  # internal header and fmt; an installed package sees the public headers only (docs/api.md).
   target_include_directories(${lib} PUBLIC
     $<BUILD_INTERFACE:${VER_GENERATED_DIR}>
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ver>)
-  target_link_libraries(${lib} PUBLIC fmt::fmt Eigen3::Eigen)
+  target_link_libraries(${lib} PUBLIC $<BUILD_INTERFACE:fmt::fmt>)
   target_compile_features(${lib} PUBLIC cxx_std_20)
   ver_set_sanitizers(${lib})
 endforeach()
@@ -111,15 +114,13 @@ install(TARGETS ver ver_static EXPORT verTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ver)
-foreach(header IN LISTS VER_HEADERS)
-  file(RELATIVE_PATH rel "${PROJECT_SOURCE_DIR}" "${header}")
-  get_filename_component(rel_dir "${rel}" DIRECTORY)
-  install(FILES "${header}" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ver/${rel_dir})
-endforeach()
 install(FILES data/VP_data DESTINATION ${CMAKE_INSTALL_DATADIR}/ver)
-# The Fortran-ABI hooks: the C header and the Fortran module source (compiled by the host).
+# The public headers only (docs/api.md): the Fortran-ABI header and module (generated), the C++
+# API and the generated views of the extra variables it uses. tests/package/install_tree.cmake
+# checks that nothing else is installed.
 install(FILES ${VER_ABI_HEADER} ${VER_ABI_MODULE} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ver/abi)
-install(FILES ${VER_ISV_VIEWS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ver/isv)
+install(FILES api/ver.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ver/api)
+install(FILES ${VER_ISV_STATE} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ver/isv)
 install(EXPORT verTargets NAMESPACE ver:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ver)
 configure_package_config_file(cmake/verConfig.cmake.in
   "${PROJECT_BINARY_DIR}/verConfig.cmake"

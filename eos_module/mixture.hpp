@@ -5,12 +5,12 @@
 #include "eos_module/deviator.hpp"
 #include "eos_module/potential.hpp"
 #include "eos_module/status.hpp"
-#include "isv/views.hpp"
+#include "isv/state.hpp"
 
 namespace ver::eos {
 
 // eos::MixtureIsv, the 13 thermodynamic extra variables of the EOS group (e, c, theta, chi,
-// lambda), is generated from the table isv/table.hpp into isv/views.hpp.
+// lambda), is generated from the table isv/table.hpp into isv/state.hpp.
 
 /// Phase variables of eq. 6 at mixture density rho and entropy S.
 struct PhaseSplit {

@@ -11,7 +11,7 @@
 #include "ep_module/material.hpp"
 #include "ep_module/model_levels.hpp"
 #include "ep_module/strength.hpp"
-#include "isv/views.hpp"
+#include "isv/state.hpp"
 
 namespace ver {
 
@@ -19,7 +19,7 @@ namespace ver {
 using Sym6 = std::array<double, 6>;
 
 // CeIsv, the 15 CE extra variables (eos::MixtureIsv's 13, then rho_old and S_old), is
-// generated from the table isv/table.hpp into isv/views.hpp.
+// generated from the table isv/table.hpp into isv/state.hpp.
 
 struct CellInput {
   Sym6 D{};              // half-step symmetric velocity gradient, 1/(10 us)

@@ -44,6 +44,10 @@ if(NOT VER_SANITIZE)
       -DVER_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package
       -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run.cmake)
   set_tests_properties(package_consumer PROPERTIES TIMEOUT 300)
+  add_test(NAME install_tree
+    COMMAND ${CMAKE_COMMAND} -DVER_BUILD_DIR=${PROJECT_BINARY_DIR}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_tree
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/package/install_tree.cmake)
 endif()
 # test_cli runs the ver executable
 if(TARGET test_cli AND TARGET ver_cli)

@@ -86,7 +86,7 @@ TEST(AbiGenerator, RewritesTheFilesTheLibraryWasBuiltWith) {
   const std::string command =
       std::string("\"") + VER_ABI_GEN + "\" \"" + VER_SOURCE_DIR + "\" \"" + out.string() + "\"";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  for (const char* file : {"abi/ver_abi.h", "abi/ver_abi.f90", "isv/views.hpp"}) {
+  for (const char* file : {"abi/ver_abi.h", "abi/ver_abi.f90", "isv/state.hpp", "isv/views.hpp"}) {
     const std::string built = read(kGenerated / file);
     EXPECT_GT(built.size(), 1000u) << file;
     EXPECT_EQ(read(out / file), built) << file;

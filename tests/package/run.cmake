@@ -10,7 +10,9 @@ function(run)
 endfunction()
 run(${CMAKE_COMMAND} --install "${VER_BUILD_DIR}" --prefix "${WORK_DIR}/prefix")
 run(${CMAKE_COMMAND} -S "${VER_SOURCE_DIR}/tests/package" -B "${WORK_DIR}/build" -G Ninja
-    -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix")
+    -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix"
+    # find_package(ver) must need neither fmt nor Eigen
+    -DCMAKE_DISABLE_FIND_PACKAGE_fmt=ON -DCMAKE_DISABLE_FIND_PACKAGE_Eigen3=ON)
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
 foreach(exe consumer_shared consumer_static consumer_abi_c consumer_abi_fortran)
   if(exe STREQUAL "consumer_abi_fortran" AND NOT EXISTS "${WORK_DIR}/build/${exe}")
