@@ -39,10 +39,6 @@ inline double solid_shear_modulus(const SolidConstants& s, double rho) {
   return rho * s.b0 * s.b0 * std::exp(s.beta * std::log(rho / s.rho0));
 }
 
-inline double solid_temperature(const SolidConstants& s, double rho, double S) {
-  return s.T0 * std::exp(s.gamma * std::log(rho / s.rho0) + S / s.cv);
-}
-
 /// Solid, eq. 11 with eq. 13: q = e2_ij e2_ij is the squared specific strain deviator of the
 /// solid, so the shear energy is G2/rho2 (rho2 e2_ij)(rho2 e2_ij) = b0^2 delta^beta rho2^2 q.
 inline Potential solid_potential(const SolidConstants& s, double rho, double S, double q) {

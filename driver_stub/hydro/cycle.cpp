@@ -78,13 +78,13 @@ CycleReport run_cycle(Hydro& h, double t_target, State& snapshot) {
   double dt = report.step.dt;
   CycleFailure fail;
   for (int a = 0; a <= h.deck.control.retries; ++a) {
+    report.attempts = a + 1;
     fail = attempt(h, dt);
     if (!fail.failed) break;
     const long retries = h.state.counters.retries + 1;
     h.state = snapshot;
     h.state.counters.retries = retries;
     dt *= 0.25;
-    report.attempts = a + 2;
   }
   if (fail.failed) {
     const State& s = h.state;

@@ -52,7 +52,6 @@ class VerModel {
   const std::array<double, VER_NUI>& ui() const { return ui_; }
   const std::array<double, VER_NDC>& dc() const { return dc_; }
   int tet_row() const { return VER_CE_TET - 1; }
-  int xi_row() const { return VER_CE_XI - 1; }
 
   // Block calls on n consecutive cells of the material's dense arrays (xv has leading
   // dimension kNx), split into chunks of at most nblk cells.
