@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <optional>
 
 #include "driver_stub/hydro/block_pool.hpp"
 #include "driver_stub/hydro/deck_error.hpp"
@@ -34,9 +35,26 @@ std::vector<std::string> split_bar(const std::string& joined_text) {
   return out;
 }
 
-/// The registration of one group (UINISV or EOSVEK) into ExtraVariable rows.
+/// The host's advection of an IADVCT code; nullopt for a code that is not a VER_ADVECT_*.
+std::optional<Advect> advection(int iadvct) {
+  switch (iadvct) {
+    case VER_ADVECT_MASS:
+      return Advect::kMass;
+    case VER_ADVECT_VOLUME:
+      return Advect::kVolume;
+    case VER_ADVECT_NONE:
+      return Advect::kNone;
+    default:
+      return std::nullopt;
+  }
+}
+
+/// The registration of one group (UINISV or EOSVEK) into ExtraVariable rows; an unknown
+/// IADVCT code is an error at the deck line that asked for the group.
 std::vector<ExtraVariable> registered(int nx, const std::string& names, const std::string& keys,
-                                      const double* rinit, const int* iadvct, const int* itype) {
+                                      const double* rinit, const int* iadvct, const int* itype,
+                                      std::string_view file, int line, std::string_view keyword,
+                                      std::string_view hook) {
   const auto n = split_bar(names);
   const auto k = split_bar(keys);
   std::vector<ExtraVariable> out;
@@ -44,7 +62,12 @@ std::vector<ExtraVariable> registered(int nx, const std::string& names, const st
     ExtraVariable v;
     v.name = i < static_cast<int>(n.size()) ? n[i] : fmt::format("var{}", i + 1);
     v.key = i < static_cast<int>(k.size()) ? k[i] : fmt::format("V{}", i + 1);
-    v.advect = iadvct[i] == 1 ? Advect::kVolume : iadvct[i] == 2 ? Advect::kNone : Advect::kMass;
+    const std::optional<Advect> advect = advection(iadvct[i]);
+    if (!advect)
+      deck_fail(file, line, keyword,
+                fmt::format("{} registered {} with IADVCT = {}, which is not a VER_ADVECT_* code",
+                            hook, v.key, iadvct[i]));
+    v.advect = *advect;
     v.type = itype[i];
     v.init = rinit[i];
     out.push_back(std::move(v));
@@ -163,9 +186,10 @@ void VerModel::setup(std::string_view file, const EosEntry& eos, const EpEntry& 
           rinit_ce.data(), rdim_ce.data(), adv_ce.data(), type_ce.data(), &ierr, names_ce.size(),
           keys_ce.size());
   if (ierr != VER_OK || nx_ce != kCe) hook_fail(file, ep.line, "matep", "UINISV", ierr);
-  vars_ = registered(kCe, names_ce, keys_ce, rinit_ce.data(), adv_ce.data(), type_ce.data());
-  auto eos_vars =
-      registered(kEos, names_eos, keys_eos, rinit_eos.data(), adv_eos.data(), type_eos.data());
+  vars_ = registered(kCe, names_ce, keys_ce, rinit_ce.data(), adv_ce.data(), type_ce.data(), file,
+                     ep.line, "matep", "UINISV");
+  auto eos_vars = registered(kEos, names_eos, keys_eos, rinit_eos.data(), adv_eos.data(),
+                             type_eos.data(), file, eos.line, "ve", "EOSVEK");
   vars_.insert(vars_.end(), eos_vars.begin(), eos_vars.end());
   take_host_messages();  // UINCHK's summary line
 }
