@@ -1,5 +1,5 @@
-// Throughput of the mixture EOS (SPEC section 3) on batches of cells, as a host code calls it:
-// the energy form (after every remap), the temperature form, and the direct evaluation at a
+// Throughput of the mixture EOS (docs/model.md section 3) on batches of cells, as a host code calls
+// it: the energy form (after every remap), the temperature form, and the direct evaluation at a
 // given entropy (no Newton solve), against a streaming copy of the same arrays (memory floor).
 //
 // Every benchmark works on N = 1e5 cells held in contiguous arrays (rho, e or T or S, and the

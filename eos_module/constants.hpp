@@ -4,7 +4,8 @@
 
 namespace ver::eos {
 
-/// Ideal gas of eq. 14 (corrected, SPEC errata): e1 = cv T0 (delta^(g-1) exp(S1/cv) - 1).
+/// Ideal gas of eq. 14 (corrected, errata of docs/model.md): e1 = cv T0 (delta^(g-1) exp(S1/cv) -
+/// 1).
 struct GasConstants {
   double rho0 = 0.0;   // reference density rho0g, g/cm3
   double gamma = 0.0;  // polytropic exponent g

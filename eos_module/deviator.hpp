@@ -1,5 +1,5 @@
 // Symmetric deviators stored as 5 numbers (11, 22, 12, 23, 31; 33 = -(11 + 22)), the order of
-// the E and LM extra variables (SPEC section 4).
+// the E and LM extra variables (docs/model.md section 4).
 #pragma once
 
 #include <array>

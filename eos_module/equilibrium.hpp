@@ -1,4 +1,5 @@
-// Equilibrium states of the mixture at given density and energy (SPEC section 2, report 5.2):
+// Equilibrium states of the mixture at given density and energy (docs/model.md section 2,
+// report 5.2):
 //  - PTE: pressure and temperature equilibrium (p1 = p2, T1 = T2), theta and chi free;
 //  - PE:  pressure equilibrium at a given entropy split chi: Pi0 = 0 (eq. 8: p2 - p1 minus the
 //         solid's strain-energy term), theta free, S from the energy.

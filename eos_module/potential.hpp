@@ -1,5 +1,5 @@
 // Second-order jet of a specific internal energy potential e(rho, S) and the thermodynamic
-// quantities that follow from it by the standard identities (SPEC section 3).
+// quantities that follow from it by the standard identities (docs/model.md section 3).
 #pragma once
 
 namespace ver::eos {
@@ -37,7 +37,7 @@ inline Thermo thermo_from(const Potential& f, double rho) {
   t.dp_dT_rho = dp_dS / dT_dS;
   t.dp_drho_T = t.cs2 - dp_dS * dT_dr / dT_dS;
   t.de_dT_rho = f.e_S / dT_dS;
-  t.de_drho_T = f.e_r - f.e_S * dT_dr / dT_dS;  // SPEC section 3
+  t.de_drho_T = f.e_r - f.e_S * dT_dr / dT_dS;  // docs/model.md section 3
   return t;
 }
 

@@ -14,7 +14,7 @@ struct CompactionConstants {
 
 /// theta0(p) of eq. 23: theta00 up to pc, then theta00 (pc/p)^nc, which falls smoothly to zero
 /// (the report only says "drops quickly and smoothly to zero with a polynomial of exponent nc";
-/// this closure is the project's choice, SPEC section 2).
+/// this closure is the project's choice, docs/model.md section 2).
 inline double theta0_of_pressure(const CompactionConstants& k, double p) {
   if (!(p > k.pc)) return k.theta00;
   return k.theta00 * std::exp(k.nc * std::log(k.pc / p));

@@ -1,5 +1,5 @@
 // Global constants (GC) and derived constants (DC) of the VER model (report 3.1, 3.2, 4.2;
-// SPEC sections 2 and 5). Model units throughout: cm, g, 10 us, K; velocity km/s, pressure
+// docs/model.md sections 2 and 5). Model units throughout: cm, g, 10 us, K; velocity km/s, pressure
 // GPa, specific energy (km/s)^2, time unit 1e-5 s.
 #include "ep_module/derived.hpp"
 
@@ -196,8 +196,9 @@ DerivedResult derive(const VerInput& in, YieldFitForm form) {
   const GlobalConstants gc = global_constants(in);
   dc.fit_form = form;
 
-  // Gas reference state (eq. 14, corrected per SPEC Errata): rho0g = g p0 / c0^2 (g/cm3,
-  // GPa / (km/s)^2 = g/cm3) and c0^2 = g (g-1) cvg T0, so cvg = c0^2 / (g (g-1) T0), (km/s)^2/K.
+  // Gas reference state (eq. 14, corrected per the errata of docs/model.md): rho0g = g p0 / c0^2
+  // (g/cm3, GPa / (km/s)^2 = g/cm3) and c0^2 = g (g-1) cvg T0, so cvg = c0^2 / (g (g-1) T0),
+  // (km/s)^2/K.
   const double g = in[Key::GAMG];
   const double c0g = in[Key::C0G];  // km/s
   dc.rho0g = g * gc.p0 / (c0g * c0g);
@@ -219,7 +220,7 @@ DerivedResult derive(const VerInput& in, YieldFitForm form) {
 
   // Solid moduli at the reference state (eq. 11), GPa. K = rho0s a0^2 = 43.6 GPa for the
   // report's sand (a0 = 4.057 km/s), although report 5.1 quotes 37.2 GPa: the EOS is written
-  // in a0, so a0 as given is used (SPEC Errata). G = rho0s b0^2 = 31.18 GPa.
+  // in a0, so a0 as given is used (errata of docs/model.md). G = rho0s b0^2 = 31.18 GPa.
   const double a0 = in[Key::C0S];  // km/s
   const double b0 = in[Key::B0S];  // km/s
   dc.K = rho0s * a0 * a0;
@@ -233,7 +234,7 @@ DerivedResult derive(const VerInput& in, YieldFitForm form) {
   // Relaxation constants of eq. 15 fitted by eq. 17 (report 3.2). When eq. 17 is used as
   // printed, its M term corresponds to eps = Y/4G rather than eps = s/2G of eq. 15; the
   // stationary uniaxial-stress flow stress of eq. 15 then comes out about 0.4 % (1e-2 1/s)
-  // and 1.2 % (1e3 1/s) below Y1 and Y2 for the report's sand (SPEC section 2).
+  // and 1.2 % (1e3 1/s) below Y1 and Y2 for the report's sand (docs/model.md section 2).
   const double N0 = in[Key::AN2];
   const double M = in[Key::AM2];
   const FitOutcome compression =

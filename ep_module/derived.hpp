@@ -10,7 +10,7 @@
 
 namespace ver {
 
-/// Reference temperature of both phases, K (SPEC section 2: a global constant).
+/// Reference temperature of both phases, K (docs/model.md section 2: a global constant).
 inline constexpr double kReferenceTemperatureK = 293.0;
 
 struct GlobalConstants {

@@ -24,7 +24,8 @@ struct Material {
   eos::MixtureConstants eos;
   MaterialOptions options;  // model levels and solver controls (optional VP_data keys)
 
-  /// Reference state of SPEC section 2: both phases at their reference densities, S = chi = 0.
+  /// Reference state of docs/model.md section 2: both phases at their reference densities, S = chi
+  /// = 0.
   eos::MixtureIsv initial_isv() const;
 };
 

@@ -1,5 +1,5 @@
-// Model levels: which physics a material carries (SPEC section 3; chosen per material by the
-// optional VP_data keys of docs/vp_data.md). Each level is its own code path in the update.
+// Model levels: which physics a material carries (docs/model.md section 3; chosen per material by
+// the optional VP_data keys of docs/vp_data.md). Each level is its own code path in the update.
 #pragma once
 
 #include "eos_module/status.hpp"

@@ -1,6 +1,6 @@
-// The Lagrangian constitutive update of one cell (SPEC section 3; the report's VERDRV, VERSIG,
-// VEREXD, VERRLX): compaction and heat exchange by backward Euler, then the elastic trial and
-// the implicit stress return of the solid. Model units throughout; stress positive in tension.
+// The Lagrangian constitutive update of one cell (docs/model.md section 3; the report's VERDRV,
+// VERSIG, VEREXD, VERRLX): compaction and heat exchange by backward Euler, then the elastic trial
+// and the implicit stress return of the solid. Model units throughout; stress positive in tension.
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// The 27 VP_data keys of the VER model (report 4.1.3, SPEC section 6), in UI order.
+// The 27 VP_data keys of the VER model (report 4.1.3, docs/model.md section 6), in UI order.
 // Values are stored exactly as read, in model input units (cm, g, 10 us, K).
 #pragma once
 

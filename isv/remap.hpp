@@ -1,4 +1,4 @@
-// The two block operations of the remap step (SPEC section 3, "EREB"): the swap of the 13
+// The two block operations of the remap step (docs/model.md section 3, "EREB"): the swap of the 13
 // advected thermodynamic CE values into the EOS copy (the report's VERSWP), and the
 // post-EOS store of rho and S (RHOO, ENT) for the next cycle. Host units, column-major
 // blocks; a cell whose inputs are invalid is skipped (its outputs untouched).

@@ -1,5 +1,5 @@
 // The input-phase hooks through the C ABI: EOSVEI, UINEP, UINCHK, UINISV, EOSVEK, and the
-// service routines VERABI and VERDES (SPEC sections 4, 5; docs/abi.md).
+// service routines VERABI and VERDES (docs/model.md sections 4, 5; docs/abi.md).
 #include <gtest/gtest.h>
 
 #include <string>

@@ -405,8 +405,8 @@ TEST(FitForms, MTermDifferenceIsAsExpected) {
 }
 
 TEST(FitForms, PrintedFitUnderestimatesSelfConsistentFlowStress) {
-  // SPEC section 2: with the printed fit, the stationary uniaxial-stress flow stress of eq. 15
-  // (the self-consistent eq. 17) is about 0.4 % below Y1 and 1.2 % below Y2. 40-digit root
+  // docs/model.md section 2: with the printed fit, the stationary uniaxial-stress flow stress of
+  // eq. 15 (the self-consistent eq. 17) is about 0.4 % below Y1 and 1.2 % below Y2. 40-digit root
   // of the self-consistent eq. 17 with the printed fit: Y = 0.199260078786552 GPa at 1e-2 1/s
   // (-0.370 %) and 0.395299207050299 GPa at 1e3 1/s (-1.175 %).
   const RelaxationFit fit{0.19287168818767036, 3.4914445264534964};

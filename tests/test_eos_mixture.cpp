@@ -18,7 +18,8 @@ using test::sand;
 /// A state with given phase densities (as multiples of their references) and entropies.
 struct Case {
   double delta1, delta2, T1, T2;
-  double strain = 0.0;  // amplitude of lambda_ij (e_ij = -(1-theta) lambda_ij, SPEC convention)
+  double strain =
+      0.0;  // amplitude of lambda_ij (e_ij = -(1-theta) lambda_ij, docs/model.md section 2)
 };
 
 struct Built {

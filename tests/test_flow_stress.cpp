@@ -74,7 +74,7 @@ TEST(FlowStress, PrintedFitIsBelowTheYieldPointsByItsMTerm) {
   const double Y1 = m.input[Key::Y1C], Y2 = m.input[Key::Y2C];
   const double r1 = steady_flow_stress(m, 1e-2, kUniaxialStrainDeviator) / Y1 - 1.0;
   const double r2 = steady_flow_stress(m, 1e3, kUniaxialStrainDeviator) / Y2 - 1.0;
-  // SPEC section 2: about -0.4 % and -1.2 %.
+  // docs/model.md section 2: about -0.4 % and -1.2 %.
   EXPECT_LT(r1, -0.003);
   EXPECT_GT(r1, -0.005);
   EXPECT_LT(r2, -0.010);

@@ -1,5 +1,5 @@
-// The mock host reaches the VER model only through the extern "C" hooks (SPEC section 1, the
-// host contract): no file of driver_stub/hydro includes a library header other than
+// The mock host reaches the VER model only through the extern "C" hooks (docs/model.md section 1,
+// the host contract): no file of driver_stub/hydro includes a library header other than
 // abi/ver_abi.h. One exception: the P-alpha comparator (docs/palpha.md) is a host material
 // layered over the VER model's solid EOS (report eq. 11) so that the two models differ only in
 // their treatment of porosity; its solid, p_alpha_solid.cpp alone, may include the eos_module

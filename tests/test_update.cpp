@@ -1,4 +1,4 @@
-// The Lagrangian constitutive update of one cell (SPEC section 3).
+// The Lagrangian constitutive update of one cell (docs/model.md section 3).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,6 @@
 // Thermodynamics on blocks: the EOS of each material in energy form, and the end-of-cycle
-// sequence of SPEC section 3 (for VER: VERSWP -> EOSVEV -> VERSTO; host materials: their EOS).
+// sequence of docs/model.md section 3 (for VER: VERSWP -> EOSVEV -> VERSTO; host materials: their
+// EOS).
 #pragma once
 
 #include "driver_stub/hydro/hydro.hpp"
