@@ -74,7 +74,7 @@ DcArray make_dc(const Material& m, const double* ui, double cs_init) {
     const DcRow& row = kRows[i];
     const double value = row.value(source);
     dc[at(dc_table::kFirstRow) + i] = value * host_factor(row.dimension).to_host;
-    if (row.restore != nullptr) dc[private_slot++] = value;
+    if (row.in_private) dc[private_slot++] = value;
   }
   dc[at(VER_DC_CHECKSUM)] = checksum(ui, dc.data());
   return dc;
@@ -138,7 +138,7 @@ bool rebuild(const double* ui, const double* gc, const double* dc, Rebuilt& out,
   m.gc = global_constants(m.input);
   std::size_t private_slot = at(VER_DC_PRIVATE);
   for (const DcRow& row : kRows)
-    if (row.restore != nullptr) row.restore(m.dc, dc[private_slot++]);
+    if (row.in_private) row.restore(m.dc, dc[private_slot++]);
   m.eos = eos_constants(m.input, m.gc, m.dc);
   return true;
 }

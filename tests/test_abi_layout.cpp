@@ -107,6 +107,7 @@ TEST(AbiGenerator, ConstantsFollowTheTables) {
     EXPECT_EQ(h.at("VER_DC_" + std::string(dc[j].name)),
               static_cast<long>(ver::abi::dc_table::kFirstRow) + static_cast<long>(j));
   EXPECT_EQ(h.at("VER_NDC"), ver::abi::kDcCount);
+  for (const ver::abi::DcRow& r : dc) EXPECT_EQ(r.in_private, r.restore != nullptr) << r.name;
   const auto& ce = ver::isv::ce_variables();
   for (std::size_t j = 0; j < ce.size(); ++j)
     EXPECT_EQ(h.at("VER_CE_" + std::string(ce[j].key)), static_cast<long>(j + 1));
