@@ -1,4 +1,4 @@
-// The thermodynamic frame of one cell's kinetic step (SPEC section 3): rho at n+1, S at n and
+// The thermodynamic frame of one cell's kinetic step (docs/model.md section 3): rho at n+1, S at n and
 // the solid's elastic specific strain a = e_ij - theta lambda_ij (rho2 e2_ij = rho a_ij)
 // predicted at n+1; theta and chi are the unknowns. Everything a trial evaluation reads, and
 // nothing it writes: every trial is a pure function of the frame and its arguments.
@@ -19,7 +19,7 @@ struct Frame {
   double c;
 };
 
-/// Extra variables at trial (theta, chi) under the convention e1_ij = 0 (SPEC section 2):
+/// Extra variables at trial (theta, chi) under the convention e1_ij = 0 (docs/model.md section 2):
 /// lambda = -a, e = (1 - theta) a.
 inline eos::MixtureIsv trial_isv(const Frame& f, double theta, double chi) {
   eos::MixtureIsv isv;
