@@ -1,5 +1,5 @@
-// The thermodynamic frame of one cell's kinetic step (docs/model.md section 3): rho at n+1, S at n and
-// the solid's elastic specific strain a = e_ij - theta lambda_ij (rho2 e2_ij = rho a_ij)
+// The thermodynamic frame of one cell's kinetic step (docs/model.md section 3): rho at n+1, S at n
+// and the solid's elastic specific strain a = e_ij - theta lambda_ij (rho2 e2_ij = rho a_ij)
 // predicted at n+1; theta and chi are the unknowns. Everything a trial evaluation reads, and
 // nothing it writes: every trial is a pure function of the frame and its arguments.
 #pragma once

@@ -1,6 +1,7 @@
 # `cmake --install` into an empty prefix installs the public headers (the generated ABI header
 # and Fortran module, the C++ API and the generated views it uses), the libraries, their CMake
-# package files, the VP_data file and the `ver` tool, and nothing else; the installed header
+# package files, the VP_data file, the `ver` tool and the Python module `ver_model` (where
+# pybind11 was found), and nothing else; the installed header
 # and module are byte for byte the files the build generated.
 # Arguments: VER_BUILD_DIR, WORK_DIR.
 file(REMOVE_RECURSE "${WORK_DIR}")
@@ -17,7 +18,7 @@ foreach(f IN LISTS installed)
   message(STATUS "installed: ${f}")
   if(f MATCHES "^include/")
     list(APPEND headers "${f}")
-  elseif(NOT f MATCHES "^(bin/ver|lib[^/]*/libver\\.(a|so(\\.[0-9]+)*)|lib[^/]*/cmake/ver/ver[A-Za-z-]*\\.cmake|share/ver/VP_data)$")
+  elseif(NOT f MATCHES "^(bin/ver|lib[^/]*/libver\\.(a|so(\\.[0-9]+)*)|lib[^/]*/cmake/ver/ver[A-Za-z-]*\\.cmake|share/ver/VP_data|lib[^/]*/python3/dist-packages/ver_model/(__init__\\.py|_core\\.[A-Za-z0-9_.-]+\\.so))$")
     list(APPEND unexpected "${f}")
   endif()
 endforeach()
