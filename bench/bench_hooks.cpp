@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "abi/ver_abi.h"
-#include "driver_stub/hydro/block_pool.hpp"
+#include "driver_stub/hydro/cycle/block_pool.hpp"
 
 namespace {
 

@@ -1,6 +1,7 @@
-// Cost per cell of the P-alpha comparator (driver_stub/hydro/p_alpha*.cpp, docs/palpha.md), on
-// blocks of N = 1e5 cells as the host calls it in one cycle, to set next to the two-phase
-// model's bench_update (VERDRV's update_cell) and bench_eos (EOSVEV's energy form) figures.
+// Cost per cell of the P-alpha comparator (driver_stub/hydro/materials/p_alpha*.cpp,
+// docs/palpha.md), on blocks of N = 1e5 cells as the host calls it in one cycle, to set next to the
+// two-phase model's bench_update (VERDRV's update_cell) and bench_eos (EOSVEV's energy form)
+// figures.
 //
 // Cells: "regime" 0 = the sand bed ahead of the shock (rho within 1e-5 of 0.4 g/cm3, e = 0,
 // alpha = alpha0: elastic, below Pe); 1 = shocked cells: states of the direct Hugoniot at
@@ -21,8 +22,8 @@
 #include <random>
 #include <vector>
 
-#include "driver_stub/hydro/p_alpha_hugoniot.hpp"
-#include "driver_stub/hydro/p_alpha_input.hpp"
+#include "driver_stub/hydro/materials/p_alpha_hugoniot.hpp"
+#include "driver_stub/hydro/materials/p_alpha_input.hpp"
 
 namespace {
 

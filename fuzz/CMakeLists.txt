@@ -1,6 +1,6 @@
 # Fuzz targets of the three text readers (docs/robustness.md):
 #   vp_data  the VP_data reader (ep_module/vp_data)
-#   deck     the mock host's deck parser (driver_stub/hydro/deck_parser)
+#   deck     the mock host's deck parser (driver_stub/hydro/input/deck_parser)
 #   path     the path-file parser of `ver point` (driver_stub/point/path_file)
 # With VER_FUZZ=ON (clang only, preset `fuzz`): libFuzzer executables fuzz_<target>, run by
 # tools/fuzz.sh. With any compiler (tests on): replay_<target>, the same target fed the seed

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "driver_stub/hydro/diagnostics.hpp"
-#include "driver_stub/hydro/kick.hpp"
+#include "driver_stub/hydro/cycle/diagnostics.hpp"
+#include "driver_stub/hydro/cycle/kick.hpp"
 #include "tests/test_hydro_support.hpp"
 
 namespace {

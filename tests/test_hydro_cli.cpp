@@ -10,8 +10,8 @@
 #include <sstream>
 #include <string>
 
-#include "driver_stub/hydro/deck_error.hpp"
-#include "driver_stub/hydro/deck_parser.hpp"
+#include "driver_stub/hydro/input/deck_error.hpp"
+#include "driver_stub/hydro/input/deck_parser.hpp"
 #include "tests/test_hydro_support.hpp"
 
 namespace {

@@ -4,8 +4,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "driver_stub/hydro/diagnostics.hpp"
-#include "driver_stub/hydro/kick.hpp"
+#include "driver_stub/hydro/cycle/diagnostics.hpp"
+#include "driver_stub/hydro/cycle/kick.hpp"
 #include "tests/test_hydro_support.hpp"
 
 namespace {

@@ -6,7 +6,7 @@
 #include <limits>
 #include <string>
 
-#include "driver_stub/hydro/cycle.hpp"
+#include "driver_stub/hydro/cycle/cycle.hpp"
 #include "tests/test_hydro_support.hpp"
 
 namespace {

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "driver_stub/hydro/deck_error.hpp"
-#include "driver_stub/hydro/deck_parser.hpp"
+#include "driver_stub/hydro/input/deck_error.hpp"
+#include "driver_stub/hydro/input/deck_parser.hpp"
 
 namespace {
 

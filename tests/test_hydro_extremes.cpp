@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "driver_stub/hydro/diagnostics.hpp"
+#include "driver_stub/hydro/cycle/diagnostics.hpp"
 #include "tests/test_hydro_support.hpp"
 
 namespace {

@@ -8,6 +8,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -15,7 +17,7 @@ namespace {
 TEST(HydroIsolation, OnlyTheAbiHeaderFromTheLibrary) {
   const std::filesystem::path dir = std::filesystem::path(VER_SOURCE_DIR) / "driver_stub" / "hydro";
   int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
     const auto ext = entry.path().extension();
     if (ext != ".cpp" && ext != ".hpp") continue;
     ++files;
@@ -36,7 +38,40 @@ TEST(HydroIsolation, OnlyTheAbiHeaderFromTheLibrary) {
           << entry.path().filename().string() << ":" << number << " includes " << header;
     }
   }
-  EXPECT_GT(files, 30);
+  EXPECT_GT(files, 100);  // the role folders (input, materials, cycle, remap, output) are read too
+}
+
+/// docs/host.md section 0 lists the host's folders and their files: the list is the tree.
+TEST(HydroIsolation, TheFolderTreeOfHostMdIsTheCode) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(VER_SOURCE_DIR) / "driver_stub" / "hydro";
+  std::set<std::string> documented, actual;
+  std::ifstream doc(fs::path(VER_SOURCE_DIR) / "docs" / "host.md");
+  std::string line, folder;
+  bool in_tree = false, in_block = false;
+  while (std::getline(doc, line)) {
+    if (line.rfind("## 0.", 0) == 0) in_tree = true;
+    if (!in_tree) continue;
+    if (line.rfind("```", 0) == 0) {
+      if (in_block) break;
+      in_block = true;
+      continue;
+    }
+    if (!in_block || line.empty()) continue;
+    std::istringstream words(line);
+    std::string word;
+    if (line[0] != ' ') {
+      words >> folder;  // "input/  what it holds"
+      continue;
+    }
+    while (words >> word) documented.insert(folder + word);
+  }
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    const auto ext = entry.path().extension();
+    if (ext == ".cpp" || ext == ".hpp") actual.insert(fs::relative(entry.path(), dir).string());
+  }
+  EXPECT_EQ(documented, actual);
+  EXPECT_GT(actual.size(), 100u);
 }
 
 }  // namespace

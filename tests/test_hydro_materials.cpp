@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "driver_stub/hydro/ideal_gas.hpp"
-#include "driver_stub/hydro/mie_gruneisen.hpp"
-#include "driver_stub/hydro/steinberg_guinan.hpp"
-#include "driver_stub/hydro/volume_share.hpp"
+#include "driver_stub/hydro/cycle/volume_share.hpp"
+#include "driver_stub/hydro/materials/ideal_gas.hpp"
+#include "driver_stub/hydro/materials/mie_gruneisen.hpp"
+#include "driver_stub/hydro/materials/steinberg_guinan.hpp"
 
 namespace {
 

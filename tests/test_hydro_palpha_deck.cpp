@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "driver_stub/hydro/deck_error.hpp"
+#include "driver_stub/hydro/input/deck_error.hpp"
 #include "test_hydro_support.hpp"
 
 namespace {

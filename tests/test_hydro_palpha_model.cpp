@@ -1,5 +1,5 @@
-// The P-alpha comparator cell by cell (driver_stub/hydro/p_alpha*.cpp, docs/palpha.md): its
-// solid against the library's eq. 11 potential, the crush curve and the elastic path, the
+// The P-alpha comparator cell by cell (driver_stub/hydro/materials/p_alpha*.cpp, docs/palpha.md):
+// its solid against the library's eq. 11 potential, the crush curve and the elastic path, the
 // implicit alpha-p solve (crush curve, full compaction above Ps, elastic unloading along the
 // path, failures reported), the strength scaling, and the directly constructed Hugoniot.
 #include <fmt/format.h>
@@ -7,9 +7,9 @@
 
 #include <cmath>
 
-#include "driver_stub/hydro/p_alpha_hugoniot.hpp"
-#include "driver_stub/hydro/p_alpha_input.hpp"
-#include "driver_stub/hydro/p_alpha_root.hpp"
+#include "driver_stub/hydro/materials/p_alpha_hugoniot.hpp"
+#include "driver_stub/hydro/materials/p_alpha_input.hpp"
+#include "driver_stub/hydro/materials/p_alpha_root.hpp"
 #include "eos_module/phases.hpp"
 #include "eos_module/potential.hpp"
 

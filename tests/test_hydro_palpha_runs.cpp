@@ -11,9 +11,9 @@
 #include <iostream>
 #include <vector>
 
-#include "driver_stub/hydro/diagnostics.hpp"
-#include "driver_stub/hydro/p_alpha_hugoniot.hpp"
-#include "driver_stub/hydro/restart.hpp"
+#include "driver_stub/hydro/cycle/diagnostics.hpp"
+#include "driver_stub/hydro/materials/p_alpha_hugoniot.hpp"
+#include "driver_stub/hydro/output/restart.hpp"
 #include "test_hydro_support.hpp"
 
 namespace {

@@ -9,13 +9,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "driver_stub/hydro/constitutive.hpp"
-#include "driver_stub/hydro/diagnostics.hpp"
-#include "driver_stub/hydro/energy.hpp"
-#include "driver_stub/hydro/kick.hpp"
-#include "driver_stub/hydro/lagrange.hpp"
-#include "driver_stub/hydro/remap.hpp"
-#include "driver_stub/hydro/timestep.hpp"
+#include "driver_stub/hydro/cycle/constitutive.hpp"
+#include "driver_stub/hydro/cycle/diagnostics.hpp"
+#include "driver_stub/hydro/cycle/energy.hpp"
+#include "driver_stub/hydro/cycle/kick.hpp"
+#include "driver_stub/hydro/cycle/lagrange.hpp"
+#include "driver_stub/hydro/cycle/timestep.hpp"
+#include "driver_stub/hydro/remap/remap.hpp"
 #include "tests/test_hydro_support.hpp"
 
 namespace {

@@ -9,8 +9,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "driver_stub/hydro/restart.hpp"
-#include "driver_stub/hydro/run.hpp"
+#include "driver_stub/hydro/output/restart.hpp"
+#include "driver_stub/hydro/output/run.hpp"
 #include "tests/test_hydro_support.hpp"
 
 namespace {

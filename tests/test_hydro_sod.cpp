@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "driver_stub/hydro/diagnostics.hpp"
+#include "driver_stub/hydro/cycle/diagnostics.hpp"
 #include "tests/test_hydro_support.hpp"
 
 namespace {

@@ -1,4 +1,4 @@
-// The behind-shock extractor (driver_stub/hydro/shock_state.hpp) on synthetic profiles with
+// The behind-shock extractor (driver_stub/hydro/output/shock_state.hpp) on synthetic profiles with
 // known answers (a smeared steady shock obeying the jump conditions, an unshocked and an
 // overrun target) and on a real sand run, where the Rankine-Hugoniot mass and momentum
 // conditions must hold within the stated uncertainties; `ver shock` on that run.
@@ -12,8 +12,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "driver_stub/hydro/run.hpp"
-#include "driver_stub/hydro/shock_state.hpp"
+#include "driver_stub/hydro/output/run.hpp"
+#include "driver_stub/hydro/output/shock_state.hpp"
 #include "tests/test_hydro_support.hpp"
 
 namespace {

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "driver_stub/hydro/advance.hpp"
-#include "driver_stub/hydro/deck_parser.hpp"
-#include "driver_stub/hydro/hydro.hpp"
+#include "driver_stub/hydro/cycle/advance.hpp"
+#include "driver_stub/hydro/cycle/hydro.hpp"
+#include "driver_stub/hydro/input/deck_parser.hpp"
 
 namespace ver::test {
 

@@ -12,8 +12,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "driver_stub/hydro/block_pool.hpp"
-#include "driver_stub/hydro/run.hpp"
+#include "driver_stub/hydro/cycle/block_pool.hpp"
+#include "driver_stub/hydro/output/run.hpp"
 #include "tests/test_hydro_support.hpp"
 
 namespace {

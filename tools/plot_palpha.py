@@ -24,7 +24,7 @@ MODELS = (("ver", "two-phase (VER)"), ("palpha", "P-alpha"))
 
 # The P-alpha decks' constants (palpha_plate_*.in) and the VP_data row SAND, model units
 # (g/cm3, km/s, GPa, (km/s)^2): an independent re-statement of the direct Hugoniot
-# (driver_stub/hydro/p_alpha_hugoniot.cpp) for the plot.
+# (driver_stub/hydro/materials/p_alpha_hugoniot.cpp) for the plot.
 SAND = dict(rho0s=2.65, a0=4.057, alf=0.1, gam=0.55, p0=1e-4, rho00=0.4)
 PALPHA = dict(pe=1e-3, ps=1.25, n=2.0, ce=2.0)
 

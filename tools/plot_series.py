@@ -39,7 +39,7 @@ def velocity_of(name):
 
 
 def shock_state(ver, run_dir, material=None):
-    """The behind-shock state of a run from `ver shock RUN_DIR` (driver_stub/hydro/shock_state.cpp,
+    """The behind-shock state of a run from `ver shock RUN_DIR` (driver_stub/hydro/output/shock_state.cpp,
     docs/performance.md section 1): the last profile's layer, as the CLI's JSON dict, or None
     (with a printed note giving the extractor's reason) when the run has no shock state."""
     cmd = [ver, "shock", run_dir] + (["--material", material] if material else [])

@@ -1,5 +1,5 @@
 """The profiles of one `ver run` folder, checked as `ver shock` checks them
-(driver_stub/hydro/run_folder.cpp): summary.json exists and every profile_NNNN.csv carries its
+(driver_stub/hydro/output/run_folder.cpp): summary.json exists and every profile_NNNN.csv carries its
 run id ("# run_id ID; ..." in the CSV head) and is listed in it. A folder mixing two runs is
 refused with the file that does not belong."""
 import glob

@@ -11,12 +11,12 @@
 #include <string>
 
 #include "driver_stub/cli/commands.hpp"
-#include "driver_stub/hydro/deck_error.hpp"
-#include "driver_stub/hydro/deck_parser.hpp"
-#include "driver_stub/hydro/progress.hpp"
-#include "driver_stub/hydro/restart.hpp"
-#include "driver_stub/hydro/run.hpp"
-#include "driver_stub/hydro/run_folder.hpp"
+#include "driver_stub/hydro/input/deck_error.hpp"
+#include "driver_stub/hydro/input/deck_parser.hpp"
+#include "driver_stub/hydro/output/progress.hpp"
+#include "driver_stub/hydro/output/restart.hpp"
+#include "driver_stub/hydro/output/run.hpp"
+#include "driver_stub/hydro/output/run_folder.hpp"
 #include "driver_stub/version.hpp"
 
 namespace ver::cli {

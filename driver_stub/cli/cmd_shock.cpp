@@ -1,5 +1,5 @@
 // ver shock RUN_DIR: the behind-shock state of a run's target material from its profiles
-// (driver_stub/hydro/shock_state.hpp, docs/performance.md section 1), as JSON: p, the normal
+// (driver_stub/hydro/output/shock_state.hpp, docs/performance.md section 1), as JSON: p, the normal
 // stress pxx = p - s_xx, rho, up, Us with their uncertainties and the Rankine-Hugoniot density
 // and normal stress from Us and up.
 #include <fmt/format.h>
@@ -10,8 +10,8 @@
 
 #include "driver_stub/cli/commands.hpp"
 #include "driver_stub/cli/json.hpp"
-#include "driver_stub/hydro/run_folder.hpp"
-#include "driver_stub/hydro/shock_state.hpp"
+#include "driver_stub/hydro/output/run_folder.hpp"
+#include "driver_stub/hydro/output/shock_state.hpp"
 
 namespace ver::cli {
 

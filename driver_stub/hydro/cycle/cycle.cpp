@@ -1,0 +1,113 @@
+#include "driver_stub/hydro/cycle/cycle.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "driver_stub/hydro/cycle/constitutive.hpp"
+#include "driver_stub/hydro/cycle/energy.hpp"
+#include "driver_stub/hydro/cycle/kick.hpp"
+#include "driver_stub/hydro/cycle/lagrange.hpp"
+#include "driver_stub/hydro/cycle/thermo.hpp"
+#include "driver_stub/hydro/output/tracers.hpp"
+#include "driver_stub/hydro/remap/remap.hpp"
+#include "driver_stub/hydro/remap/remap_energy.hpp"
+
+namespace ver::hydro {
+
+namespace {
+
+/// Non-finite values and, for VER, theta outside (0, 1); updates the theta range.
+CycleFailure check_state(Hydro& h) {
+  State& s = h.state;
+  for (int k = 0; k < h.nmat(); ++k) {
+    const MaterialField& f = s.mats[k];
+    const Material& m = h.materials[k];
+    for (int j = 0; j < s.cells; ++j) {
+      if (!f.present(j)) continue;
+      const bool finite = std::isfinite(f.rho[j]) && std::isfinite(f.e[j]) &&
+                          std::isfinite(f.p[j]) && std::isfinite(f.T[j]) &&
+                          std::isfinite(f.s[6 * j]);
+      if (!finite) {
+        CycleFailure fail;
+        fail.failed = true;
+        fail.cell = j;
+        fail.material = k;
+        fail.reason = "a non-finite value in the state";
+        return fail;
+      }
+      if (m.eos == EosKind::kVer) {
+        const double theta = f.xv[static_cast<std::size_t>(m.nxv()) * j + m.ver.tet_row()];
+        if (!(theta > 0.0 && theta < 1.0)) {
+          CycleFailure fail;
+          fail.failed = true;
+          fail.cell = j;
+          fail.material = k;
+          fail.reason = fmt::format("theta = {} outside (0, 1)", theta);
+          return fail;
+        }
+        s.counters.theta_min = std::min(s.counters.theta_min, theta);
+        s.counters.theta_max = std::max(s.counters.theta_max, theta);
+      }
+    }
+  }
+  return {};
+}
+
+CycleFailure attempt(Hydro& h, double dt) {
+  State& s = h.state;
+  const double dt_kick = s.dt_prev > 0.0 ? 0.5 * (s.dt_prev + dt) : 0.5 * dt;
+  kick(h, dt_kick);
+  h.u_half = s.u;
+  if (CycleFailure f = lagrange_move(h, dt); f.failed) return f;
+  if (CycleFailure f = update_strength(h, dt); f.failed) return f;
+  if (CycleFailure f = update_energy(h); f.failed) return f;
+  s.q = h.q_new;
+  if (h.deck.control.mode == Mode::kEulerian)
+    if (CycleFailure f = remap(h, dt); f.failed) return f;
+  if (CycleFailure f = finish_thermo(h); f.failed) return f;
+  if (h.deck.control.mode == Mode::kEulerian && h.deck.control.debar) centre_remap_energy(h, dt);
+  return check_state(h);
+}
+
+}  // namespace
+
+CycleReport run_cycle(Hydro& h, double t_target, State& snapshot) {
+  CycleReport report;
+  report.step = choose_dt(h, t_target);
+  snapshot = h.state;
+  double dt = report.step.dt;
+  CycleFailure fail;
+  for (int a = 0; a <= h.deck.control.retries; ++a) {
+    report.attempts = a + 1;
+    fail = attempt(h, dt);
+    if (!fail.failed) break;
+    const long retries = h.state.counters.retries + 1;
+    h.state = snapshot;
+    h.state.counters.retries = retries;
+    dt *= 0.25;
+  }
+  if (fail.failed) {
+    const State& s = h.state;
+    const int j = std::max(fail.cell, 0);
+    throw CycleError(fmt::format(
+        "cycle {} at t = {:.6e} s failed {} times (last dt = {:.3e} s): cell {} (x = {:.6g} "
+        "cm){}{}: "
+        "{}",
+        s.cycle + 1, s.t, report.attempts, 4.0 * dt, j + 1, 0.5 * (s.x[j] + s.x[j + 1]),
+        fail.material >= 0 ? ", material " : "",
+        fail.material >= 0 ? h.materials[fail.material].name : std::string(), fail.reason));
+  }
+  State& s = h.state;
+  move_tracers(h, snapshot.x, dt);
+  report.step.dt = dt;
+  s.t = dt >= t_target - snapshot.t ? t_target : snapshot.t + dt;
+  s.cycle += 1;
+  s.dt_prev = dt;
+  s.counters.dt_min = s.counters.dt_min > 0.0 ? std::min(s.counters.dt_min, dt) : dt;
+  s.counters.dt_max = std::max(s.counters.dt_max, dt);
+  return report;
+}
+
+}  // namespace ver::hydro

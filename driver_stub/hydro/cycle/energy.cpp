@@ -1,0 +1,51 @@
+#include "driver_stub/hydro/cycle/energy.hpp"
+
+#include "driver_stub/hydro/cycle/thermo.hpp"
+#include "driver_stub/hydro/materials/p_alpha_energy.hpp"
+
+namespace ver::hydro {
+
+CycleFailure update_energy(Hydro& h) {
+  const bool centred = h.deck.control.energy == EnergyForm::kCentred;
+  const State& s = h.state;
+  for (int k = 0; k < h.nmat(); ++k) {
+    MaterialField& f = h.state.mats[k];
+    MaterialScratch& w = h.scratch[k];
+    for (const Run& r : w.runs) {
+      for (int j = r.first; j < r.first + r.count; ++j) {
+        const double dv = (w.vol_new[j] - f.vol[j]) / f.mass[j];
+        const double s_half = 0.5 * (w.s_old[6 * j] + f.s[6 * j]);
+        const double q_half = 0.5 * (s.q[j] + h.q_new[j]);
+        w.e_star[j] = f.e[j] + (s_half - f.p[j] - q_half) * dv;
+      }
+    }
+    if (centred) {
+      if (CycleFailure fail = swap_runs(h, k); fail.failed) return fail;  // EOS copy at n+1
+      for (const Run& r : w.runs) {
+        const int a = r.first;
+        const EosOut out{w.p_star.data() + a, w.T_star.data() + a, w.cs_star.data() + a,
+                         w.dpde.data() + a};
+        if (CycleFailure fail =
+                eos_energy(h, k, a, r.count, w.rho_new.data() + a, w.e_star.data() + a, out);
+            fail.failed)
+          return fail;
+        for (int j = a; j < a + r.count; ++j) {
+          const double dv = (w.vol_new[j] - f.vol[j]) / f.mass[j];
+          const double denom = 1.0 + 0.5 * w.dpde[j] * dv;
+          if (denom > 0.5) w.e_star[j] -= 0.5 * (w.p_star[j] - f.p[j]) * dv / denom;
+        }
+      }
+    }
+    for (const Run& r : w.runs)
+      for (int j = r.first; j < r.first + r.count; ++j) {
+        f.vol[j] = w.vol_new[j];
+        f.rho[j] = w.rho_new[j];
+        f.e[j] = w.e_star[j];
+      }
+    if (h.materials[k].eos == EosKind::kPAlpha)  // alpha(n+1) at the new (rho, e)
+      if (CycleFailure fail = p_alpha_commit(h, k); fail.failed) return fail;
+  }
+  return {};
+}
+
+}  // namespace ver::hydro

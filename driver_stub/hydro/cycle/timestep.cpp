@@ -1,0 +1,72 @@
+#include "driver_stub/hydro/cycle/timestep.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ver::hydro {
+
+TimeStep choose_dt(const Hydro& h, double t_target) {
+  const State& s = h.state;
+  const Control& c = h.deck.control;
+  const bool eulerian = c.mode == Mode::kEulerian;
+  TimeStep best;
+  best.dt = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < s.cells; ++j) {
+    double c2 = 0.0;
+    int fastest = -1;
+    for (int k = 0; k < h.nmat(); ++k) {
+      const MaterialField& f = s.mats[k];
+      if (!f.present(j) || !(f.rho[j] > 0.0)) continue;
+      const double ck = std::max(f.cs[j] * f.cs[j], f.usm[j] / f.rho[j]);
+      if (ck > c2 || fastest < 0) {
+        c2 = std::max(ck, c2);
+        fastest = k;
+      }
+    }
+    if (fastest < 0) continue;  // void
+    const double dx = s.x[j + 1] - s.x[j];
+    const double du = s.u[j + 1] - s.u[j];
+    const double cc = std::sqrt(c2);
+    const double b = du < 0.0 ? c.q_quad * -du + c.q_lin * cc : 0.0;
+    const double adv = eulerian ? std::max(std::abs(s.u[j]), std::abs(s.u[j + 1])) : 0.0;
+    const double rate = b + std::sqrt(b * b + c2) + adv;
+    if (!(rate > 0.0)) continue;
+    const double dt = c.cfl * dx / rate;
+    if (dt < best.dt) {
+      best.dt = dt;
+      best.cell = j;
+      best.material = fastest;
+      const double visc = b + std::sqrt(b * b + c2) - cc;
+      best.reason = adv > std::max(cc, visc) ? "advection"
+                    : visc > cc              ? "viscosity"
+                                             : "sound speed";
+    }
+  }
+  if (!std::isfinite(best.dt)) {  // nothing moves: no material, no sound
+    best.dt = t_target - s.t;
+    best.reason = "output";
+  }
+  if (s.dt_prev > 0.0 && best.dt > c.dt_growth * s.dt_prev) {
+    best.dt = c.dt_growth * s.dt_prev;
+    best.reason = "growth";
+  }
+  if (s.dt_prev <= 0.0 && c.dt_initial > 0.0 && best.dt > c.dt_initial) {
+    best.dt = c.dt_initial;
+    best.reason = "dtinit";
+  }
+  if (best.dt > c.dt_max) {
+    best.dt = c.dt_max;
+    best.reason = "dtmax";
+  }
+  const double left = t_target - s.t;
+  if (best.dt >= left) {
+    best.dt = left;
+    best.reason = "output";
+  } else if (2.0 * best.dt > left) {
+    best.dt = 0.5 * left;
+  }
+  return best;
+}
+
+}  // namespace ver::hydro

@@ -1,0 +1,24 @@
+// Ideal gas p = (gamma - 1) rho e, e = cv T (the host's air), energy form on blocks.
+#pragma once
+
+#include "driver_stub/hydro/input/deck.hpp"
+
+namespace ver::hydro {
+
+class IdealGas {
+ public:
+  IdealGas() = default;
+  explicit IdealGas(const IdealGasParams& params) : k_(params) {}
+
+  /// As MieGruneisen::energy_block; a cell with rho <= 0 or e < 0 is outside the range.
+  int energy_block(int n, const double* rho, const double* e, double* p, double* T, double* cs,
+                   double* dpde) const;
+  double energy_at(double /*rho*/, double T) const { return k_.cv * T; }
+  double energy_at_pressure(double rho, double p) const { return p / ((k_.gamma - 1.0) * rho); }
+  const IdealGasParams& params() const { return k_; }
+
+ private:
+  IdealGasParams k_;
+};
+
+}  // namespace ver::hydro
