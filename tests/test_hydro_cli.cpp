@@ -19,27 +19,14 @@ namespace {
 namespace fs = std::filesystem;
 using ver::test::slurp;
 
-struct Result {
-  int code;
-  std::string out;
-};
+using Result = ver::test::CliResult;
 
 Result run(const std::string& args) {
-  const std::string cmd = std::string(VER_CLI_PATH) + " " + args + " 2>&1";
-  Result r{0, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return {-1, "popen failed"};
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return ver::test::run_cli(args);
 }
 
 fs::path dir(const std::string& name) {
-  const fs::path d = fs::path(testing::TempDir()) / ("hydro_cli_" + name);
-  fs::remove_all(d);
-  return d;
+  return ver::test::fresh_dir("hydro_cli_", name);
 }
 
 const std::string kSod = VER_DATA_DIR "/decks/sod.in";

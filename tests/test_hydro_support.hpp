@@ -4,8 +4,12 @@
 #pragma once
 
 #include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +23,33 @@
 #include "driver_stub/hydro/input/deck_parser.hpp"
 
 namespace ver::test {
+
+#ifdef VER_CLI_PATH
+/// The exit code and the merged stdout/stderr of `ver ARGS` (the tool the build made).
+struct CliResult {
+  int code;
+  std::string out;
+};
+
+inline CliResult run_cli(const std::string& args) {
+  const std::string cmd = std::string(VER_CLI_PATH) + " " + args + " 2>&1";
+  CliResult r{0, ""};
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return {-1, "popen failed"};
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+#endif
+
+/// An empty folder `<prefix><name>` under the test's temporary directory.
+inline std::filesystem::path fresh_dir(const std::string& prefix, const std::string& name) {
+  const std::filesystem::path d = std::filesystem::path(testing::TempDir()) / (prefix + name);
+  std::filesystem::remove_all(d);
+  return d;
+}
 
 inline const std::string kVpFile = VER_DATA_DIR "/VP_data";
 inline const std::string kDeckDir = VER_DATA_DIR "/decks";

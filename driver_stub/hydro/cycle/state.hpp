@@ -72,4 +72,11 @@ struct State {
   double initial_mass = 0.0, initial_energy = 0.0;
 };
 
+/// The mass of cell j, all materials.
+inline double cell_mass(const State& s, int j) {
+  double m = 0.0;
+  for (const auto& f : s.mats) m += f.mass[j];
+  return m;
+}
+
 }  // namespace ver::hydro

@@ -4,16 +4,6 @@
 
 namespace ver::hydro {
 
-namespace {
-
-double cell_mass(const State& s, int j) {
-  double m = 0.0;
-  for (const auto& f : s.mats) m += f.mass[j];
-  return m;
-}
-
-}  // namespace
-
 void return_kinetic_energy(Hydro& h) {
   State& s = h.state;
   const int n = s.cells;

@@ -8,12 +8,6 @@ namespace ver::hydro {
 
 namespace {
 
-double cell_mass(const State& s, int j) {
-  double m = 0.0;
-  for (const auto& f : s.mats) m += f.mass[j];
-  return m;
-}
-
 /// The value of the node field v that the mass crossing the centre of cell j carries (phi > 0:
 /// rightwards): the upwind node's, van Leer limited between nodes with mass.
 double face_value(const Hydro& h, const std::vector<double>& v, int j, double phi) {
