@@ -14,7 +14,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -35,6 +34,25 @@ Result run(const std::string& args) {
 
 fs::path dir(const std::string& name) {
   return ver::test::fresh_dir("run_folder_", name);
+}
+
+/// n lowercase hexadecimal digits (std::regex here trips GCC 12's -Wmaybe-uninitialized under
+/// the sanitizer build).
+bool is_hex(const std::string& s, std::size_t n) {
+  return s.size() == n && s.find_first_not_of("0123456789abcdef") == std::string::npos;
+}
+
+/// "(commit C)" in text, with C twelve hex digits (optionally "-dirty") or "unknown".
+bool names_a_commit(const std::string& text) {
+  const std::string head = "(commit ";
+  const std::size_t at = text.find(head);
+  if (at == std::string::npos) return false;
+  const std::size_t end = text.find(')', at);
+  if (end == std::string::npos) return false;
+  std::string c = text.substr(at + head.size(), end - at - head.size());
+  if (c == "unknown") return true;
+  if (c.size() > 6 && c.compare(c.size() - 6, 6, "-dirty") == 0) c.resize(c.size() - 6);
+  return is_hex(c, 12);
 }
 
 const std::string kSod = VER_DATA_DIR "/decks/sod.in";
@@ -100,8 +118,7 @@ TEST(RunFolder, VersionPrintsWhatTheBuildEmbedded) {
   const Result r = run("--version");
   EXPECT_EQ(r.code, 0);
   EXPECT_EQ(r.out.rfind("ver " VER_PROJECT_VERSION " (commit ", 0), 0u) << r.out;
-  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(\(commit ([0-9a-f]{12}(-dirty)?|unknown)\))")))
-      << r.out;
+  EXPECT_TRUE(names_a_commit(r.out)) << r.out;
   // the summary of a run names the same version and commit
   const fs::path d = dir("version");
   ASSERT_EQ(run("run " + kSod + " --out " + d.string() + " --cells 20 --quiet").code, 0);
@@ -117,15 +134,14 @@ TEST(RunFolder, ProvenanceInEveryOutputAndTheResolvedDeckRepeatsTheRun) {
       0);
   const nlohmann::json s = summary(a);
   const std::string id = s["run_id"];
-  EXPECT_TRUE(std::regex_match(id, std::regex("[0-9a-f]{16}"))) << id;
+  EXPECT_TRUE(is_hex(id, 16)) << id;
   const nlohmann::json& p = s["provenance"];
   EXPECT_NE(p["command_line"].get<std::string>().find("--cells 60 --mode lagrangian"),
             std::string::npos);
   EXPECT_NE(p["vp_data"].get<std::string>().find("VP_data"), std::string::npos);
   ASSERT_EQ(p["vp_rows"].size(), 1u);
   EXPECT_EQ(p["vp_rows"][0]["name"], "SAND");
-  EXPECT_TRUE(
-      std::regex_match(p["vp_rows"][0]["fnv1a"].get<std::string>(), std::regex("[0-9a-f]{16}")));
+  EXPECT_TRUE(is_hex(p["vp_rows"][0]["fnv1a"].get<std::string>(), 16));
   bool defaulted = false, overridden = false;
   for (const auto& line : s["deck_resolved"]) {
     const std::string l = line;
