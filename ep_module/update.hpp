@@ -46,7 +46,7 @@ struct CellResult {
   double dS_heat = 0.0;             //                  omega Psi dt / T
   double dS_strength = 0.0;         //                  (1-theta) phi2 : s2 dt / (rho T)
   int compaction_iterations = 0;    // full model: the coupled Newton's steps (plus the fallback's)
-  int heat_iterations = 0;          // Newton steps in ln(T1/T2) of the nested solve (0 if coupled)
+  int heat_iterations = 0;          // Newton steps in ln(T1/T2) (the coupled solve's r solves too)
   int strength_iterations = 0;
   int fallbacks = 0;  // 1 when the coupled Newton did not converge and the nested solve ran
 };

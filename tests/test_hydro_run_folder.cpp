@@ -245,6 +245,33 @@ TEST(RunFolder, SigintWritesADumpAndTheResumedRunEqualsTheUninterruptedOne) {
             ver::test::without_clock(slurp(cut / "summary.json")));
 }
 
+TEST(RunFolder, ForcedResumeIntoAnotherRunsFolderKeepsNoneOfItsProfiles) {
+  const fs::path d = dir("foreign");
+  fs::create_directories(d);
+  std::ofstream(d / "dumps.in") << slurp(kSod) + "edit\n  restart 20\nendedit\n";
+  const std::string deck = (d / "dumps.in").string();
+  ASSERT_EQ(run("run " + deck + " --out " + (d / "a").string() + " --cells 100 --quiet").code, 0);
+  ASSERT_EQ(run("run " + deck + " --out " + (d / "b").string() + " --cells 100 --quiet").code, 0);
+  const std::string b_id = summary(d / "b")["run_id"];
+  const std::string a_id = summary(d / "a")["run_id"];
+  ASSERT_NE(a_id, b_id);
+  const std::string dump = (d / "b" / "restart_00000020.dump").string();
+  ASSERT_TRUE(fs::exists(dump));
+  const std::string resume =
+      "run " + deck + " --out " + (d / "a").string() + " --cells 100 --quiet --resume " + dump;
+  EXPECT_NE(run(resume).code, 0);  // refused without --force
+  ASSERT_EQ(run(resume + " --force").code, 0);
+  int profiles = 0;
+  for (const auto& e : fs::directory_iterator(d / "a")) {
+    if (e.path().extension() != ".csv") continue;
+    const std::string text = slurp(e.path());
+    EXPECT_NE(text.find("# run_id " + b_id + ";"), std::string::npos) << e.path();
+    EXPECT_EQ(text.find(a_id), std::string::npos) << e.path();  // the other run's t = 0 is gone
+    ++profiles;
+  }
+  EXPECT_GE(profiles, 1);  // tstop (the resumed run writes no profile before its dump)
+}
+
 TEST(RunFolder, RestartRetentionKeepsTheNewestDumps) {
   const fs::path d = dir("keep");
   fs::create_directories(d);

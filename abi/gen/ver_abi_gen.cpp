@@ -509,7 +509,8 @@ std::string fill(const std::string& tmpl, std::string_view marker, const std::st
   if (at == std::string::npos) return "";
   const std::size_t line_start = tmpl.rfind('\n', at) + 1;
   const std::size_t line_end = tmpl.find('\n', at);
-  return tmpl.substr(0, line_start) + body + tmpl.substr(line_end + 1);
+  return tmpl.substr(0, line_start) + body +
+         (line_end == std::string::npos ? std::string() : tmpl.substr(line_end + 1));
 }
 
 }  // namespace

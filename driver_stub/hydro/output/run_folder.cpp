@@ -32,7 +32,9 @@ std::vector<fs::path> run_files(const fs::path& dir) {
 int profile_number(const std::string& name) {
   if (!starts_ends(name, "profile_", ".csv")) return -1;
   const std::string digits = name.substr(8, name.size() - 12);
-  if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) return -1;
+  if (digits.empty() || digits.size() > 9 ||
+      digits.find_first_not_of("0123456789") != std::string::npos)
+    return -1;  // not ours (and no std::stoi overflow on a stray long number)
   return std::stoi(digits);
 }
 
@@ -98,9 +100,11 @@ void prepare_run_folder(const fs::path& dir, const std::string& run_id, bool for
         "{}: summary.json belongs to run {}, the dump to run {}; give --force to resume into "
         "this folder anyway (the other run's profiles and tracers are deleted)",
         dir.string(), other, run_id));
+  const bool foreign = !other.empty() && other != run_id;  // --force: none of its profiles stay
   for (const auto& f : files) {
     const std::string name = f.filename().string();
-    if (profile_number(name) >= resumed_edits || starts_ends(name, "tracer_", ".csv"))
+    const int number = profile_number(name);
+    if ((foreign && number >= 0) || number >= resumed_edits || starts_ends(name, "tracer_", ".csv"))
       remove_file(f);
   }
 }
