@@ -54,7 +54,7 @@ TEST(CoupledKinetics, JacobianMatchesCentralDifferences) {
   const Material m = sand();
   const UpdateConstants k = update_constants(m);
   const ModelLevels levels;
-  int checked = 0;
+  int checked = 0, compacting = 0;
   for (const Cell& c : shocked_cells(m, 200, 7)) {
     Frame f{k, levels, c.in.rho_new, c.isv.S_old, c.in.dt, c.isv.theta, c.isv.chi, {}, c.isv.c};
     for (int i = 0; i < 5; ++i) f.a[i] = c.isv.e[i] - c.isv.theta * c.isv.lambda[i];
@@ -75,17 +75,26 @@ TEST(CoupledKinetics, JacobianMatchesCentralDifferences) {
           kinetic_residual(f, theta0, theta - (j == 0 ? h[0] : 0.0), r - (j == 1 ? h[1] : 0.0));
       ASSERT_TRUE(p.valid && q.valid);
       for (int i = 0; i < 2; ++i) {
-        const double fd = (p.F[i] - q.F[i]) / (2.0 * h[j]);
-        const double an = x.J[2 * i + j];
-        // scale: the row's largest entry (a derivative may vanish where the other does not)
-        const double scale = std::max(std::abs(x.J[2 * i]), std::abs(x.J[2 * i + 1]));
-        EXPECT_NEAR(an, fd, 1e-6 * scale) << "dF" << i + 1 << "/d" << (j == 0 ? "theta" : "r")
-                                          << " at theta " << theta << " r " << r;
+        // F1 = theta - theta_n + dt Pi0 psi0 and F2 = r - r_n + beta sinh r: the identity parts
+        // (dtheta/dtheta = 1, dr/dr = 1) are exact on both sides and taken out, so the physics
+        // terms (dt Pi0 psi0, r_n(theta), beta sinh r) are checked at their own scale
+        const double identity = i == j ? 1.0 : 0.0;
+        const double fd = (p.F[i] - q.F[i]) / (2.0 * h[j]) - identity;
+        const double an = x.J[2 * i + j] - identity;
+        const double scale = std::max(std::abs(x.J[2 * i] - (i == 0 ? 1.0 : 0.0)),
+                                      std::abs(x.J[2 * i + 1] - (i == 1 ? 1.0 : 0.0)));
+        // 1e-5 of that scale, plus the rounding of a central difference of an O(theta) residual
+        const double rounding = 1e-15 * std::max(1.0, std::abs(theta) + std::abs(r)) / h[j];
+        EXPECT_NEAR(an, fd, 1e-5 * scale + rounding)
+            << "dF" << i + 1 << "/d" << (j == 0 ? "theta" : "r") << " at theta " << theta << " r "
+            << r << " dt " << c.in.dt;
       }
     }
     ++checked;
+    if (theta > theta0) ++compacting;  // psi0 > 0: the compaction row's physics is tested
   }
   EXPECT_GT(checked, 150);
+  EXPECT_GT(compacting, 50);
 }
 
 TEST(CoupledKinetics, SameRootAsTheNestedSolve) {
