@@ -8,6 +8,17 @@ namespace ver::hydro {
 
 namespace {
 
+/// Node masses of the staggered grid: half of each neighbouring cell's mass.
+void node_masses(const State& s, std::vector<double>& M) {
+  const int n = s.cells;
+  for (int i = 0; i <= n; ++i) M[i] = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const double m = cell_mass(s, j);
+    M[j] += 0.5 * m;
+    M[j + 1] += 0.5 * m;
+  }
+}
+
 /// The value of the node field v that the mass crossing the centre of cell j carries (phi > 0:
 /// rightwards): the upwind node's, van Leer limited between nodes with mass.
 double face_value(const Hydro& h, const std::vector<double>& v, int j, double phi) {
@@ -34,12 +45,7 @@ void momentum_fluxes(Hydro& h) {
   const int n = s.cells;
   std::vector<double>& P = h.node_momentum;
   std::vector<double>& M = h.node_mass;  // Lagrangian node masses
-  for (int i = 0; i <= n; ++i) M[i] = 0.0;
-  for (int j = 0; j < n; ++j) {
-    const double m = cell_mass(s, j);
-    M[j] += 0.5 * m;
-    M[j + 1] += 0.5 * m;
-  }
+  node_masses(s, M);
   for (int i = 0; i <= n; ++i) {
     P[i] = M[i] * s.u[i];
     h.node_ke[i] = 0.5 * M[i] * s.u[i] * s.u[i];  // return_kinetic_energy
@@ -78,12 +84,7 @@ void finish_momentum(Hydro& h) {
   State& s = h.state;
   const int n = s.cells;
   std::vector<double>& M = h.node_mass;
-  for (int i = 0; i <= n; ++i) M[i] = 0.0;
-  for (int j = 0; j < n; ++j) {
-    const double m = cell_mass(s, j);
-    M[j] += 0.5 * m;
-    M[j + 1] += 0.5 * m;
-  }
+  node_masses(s, M);
   for (int i = 0; i <= n; ++i) {
     s.u[i] = M[i] > 0.0 ? h.node_momentum[i] / M[i] : 0.0;
   }
