@@ -94,6 +94,7 @@ target_include_directories(ver_version PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE
 ver_set_sanitizers(ver_version)
 add_subdirectory(driver_stub/point)  # ver_point: the material-point driver of `ver point`
 add_subdirectory(driver_stub/hydro)  # ver_hydro: the mock host hydrocode of `ver run`
+add_subdirectory(driver_stub/hydro2d)  # ver_hydro2d: the host in 2D (planar or r-z)
 
 # ---- command-line tool
 if(VER_BUILD_CLI)
