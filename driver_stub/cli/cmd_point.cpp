@@ -29,7 +29,7 @@ struct PointOptions {
        constant_pressure = false;
   std::optional<double> rate, to_density, to_strain, duration, pressure, ramp;
   // overrides of the path's settings
-  std::optional<double> tolerance, max_strain_step, dt;
+  std::optional<double> tolerance, global_tolerance, max_strain_step, dt;
   std::optional<int> min_steps;
   std::optional<long> max_steps;
   std::string control, strength, heat, compaction;
@@ -119,6 +119,7 @@ point::Path build_path(const PointOptions& o) {
   }
   const auto text = [](double v) { return fmt::format("{}", v); };
   if (o.tolerance) override_setting(path, "tolerance", text(*o.tolerance));
+  if (o.global_tolerance) override_setting(path, "global_tolerance", text(*o.global_tolerance));
   if (o.max_strain_step) override_setting(path, "max_strain_step", text(*o.max_strain_step));
   if (o.dt) override_setting(path, "dt", text(*o.dt));
   if (o.min_steps) override_setting(path, "min_steps", std::to_string(*o.min_steps));
@@ -198,7 +199,10 @@ Command add_point_command(CLI::App& app, const GlobalOptions& global) {
                   "jump)");
   sub->add_option("--tolerance", o->tolerance,
                   "Sub-step tolerance: relative agreement of one full and two half steps "
-                  "(default 1e-4)");
+                  "(default 1e-4; tightened by the global error control)");
+  sub->add_option("--global-tolerance", o->global_tolerance,
+                  "Bound on the estimated global relative error of sigma11 and theta at the "
+                  "segment ends (default 1e-3; 0 switches the control off)");
   sub->add_option("--control", o->control, "What the tolerance is checked on: sigma11, theta, both")
       ->check(CLI::IsMember({"sigma11", "theta", "both"}));
   sub->add_option("--max-strain-step", o->max_strain_step,

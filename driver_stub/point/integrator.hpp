@@ -4,6 +4,11 @@
 // is halved and retried; it is doubled when the agreement is within a quarter of the tolerance.
 // A failed step (kernel, EOS, control solve) is also halved and retried. Fixed steps run without
 // control. Every accepted step is handed to the row sink (the initial state first).
+// Global error control (StepControl::global_tolerance > 0, adaptive steps): the path is run
+// first without output, then again on the same grid with single full steps; the difference of
+// the two at the segment ends estimates the global error of the fine run (Richardson, first
+// order). While it exceeds the global tolerance the step-doubling tolerance is tightened and
+// the pilot repeated (at most 5 passes); the run that writes the rows uses the last tolerance.
 #pragma once
 
 #include <functional>
@@ -27,6 +32,14 @@ struct Row {
 
 using RowSink = std::function<void(const Row&)>;
 
+/// The global error control of an adaptive run (StepControl::global_tolerance).
+struct GlobalControl {
+  int passes = 0;                // pilot runs (0: control off)
+  double estimate = 0.0;         // Richardson estimate of the global relative error
+  double local_tolerance = 0.0;  // the step-doubling tolerance the run used
+  bool met = true;               // estimate <= global_tolerance
+};
+
 struct RunStats {
   long steps = 0;             // accepted steps
   long rejected_error = 0;    // sub-steps rejected by the step-doubling test
@@ -41,6 +54,7 @@ struct RunStats {
   long eos_unstable_steps = 0;  // steps ending in a state with (dp/drho)_S <= 0
   double min_entropy_production = std::numeric_limits<double>::infinity();
   long negative_entropy_steps = 0;  // steps with entropy production < 0
+  GlobalControl global;
 };
 
 struct RunResult {

@@ -45,7 +45,8 @@ enum class ControlVariable : int { kSigma11 = 0, kTheta = 1, kBoth = 2 };
 
 /// Sub-steps: adaptive step doubling (fixed_dt == 0) or fixed steps.
 struct StepControl {
-  double tolerance = 1e-4;  // relative agreement of one full step and two half steps
+  double tolerance = 1e-4;         // relative agreement of one full step and two half steps
+  double global_tolerance = 1e-3;  // bound on the estimated global relative error (0: off)
   ControlVariable variable = ControlVariable::kBoth;
   double max_strain_step = 1e-3;  // cap of |D_prescribed| dt per step
   int min_steps = 50;         // at least this many steps per segment (cap dt = length/min_steps)

@@ -48,11 +48,15 @@ bool assign_optional(std::optional<T> v, std::optional<T>& target) {
   return true;
 }
 
-const std::array<Setting, 15>& settings() {
-  static const std::array<Setting, 15> table{{
+const std::array<Setting, 16>& settings() {
+  static const std::array<Setting, 16> table{{
       {"tolerance", "a real in (0, 0.1]",
        [](Path& p, std::string_view w) {
          return assign(real_in(w, 0.0, 0.1, true), p.step.tolerance);
+       }},
+      {"global_tolerance", "0 (off) or a real in (0, 0.1]",
+       [](Path& p, std::string_view w) {
+         return assign(real_in(w, 0.0, 0.1, false), p.step.global_tolerance);
        }},
       {"control", "sigma11, theta or both",
        [](Path& p, std::string_view w) {

@@ -38,6 +38,11 @@ std::string summary_json(const Summary& s) {
   j["error"] = s.run.error;
   j["steps"] = st.steps;
   j["rejected_substeps"] = {{"tolerance", st.rejected_error}, {"failure", st.rejected_failure}};
+  if (st.global.passes > 0)
+    j["global_error"] = {{"estimate", num(st.global.estimate)},
+                         {"met", st.global.met},
+                         {"pilot_passes", st.global.passes},
+                         {"local_tolerance", st.global.local_tolerance}};
   j["dt_s"] = {{"min", num(seconds(st.dt_min))}, {"max", num(seconds(st.dt_max))}};
   j["max_iterations"] = {{"compaction", st.max_compaction_iterations},
                          {"heat", st.max_heat_iterations},
@@ -68,6 +73,12 @@ std::string summary_text(const Summary& s) {
   o += fmt::format(
       "  steps {}, rejected sub-steps {} (tolerance) + {} (failure), dt {:.3g} .. {:.3g} s\n",
       st.steps, st.rejected_error, st.rejected_failure, seconds(st.dt_min), seconds(st.dt_max));
+  if (st.global.passes > 0)
+    o += fmt::format(
+        "  global error estimate {:.3g} ({}), local tolerance {:.3g}, {} pilot pass(es)\n",
+        st.global.estimate,
+        st.global.met ? "within the global tolerance" : "NOT within the global tolerance",
+        st.global.local_tolerance, st.global.passes);
   o += fmt::format("  max iterations: compaction {}, heat {}, strength {}, energy {}, control {}\n",
                    st.max_compaction_iterations, st.max_heat_iterations, st.max_strength_iterations,
                    st.max_energy_iterations, st.max_control_iterations);
