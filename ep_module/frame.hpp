@@ -19,6 +19,16 @@ struct Frame {
   double c;
 };
 
+/// The frame of a cell's kinetic step with the solid's strain of n (steps 0-2 of update_cell).
+Frame kinetics_frame(const UpdateConstants& k, const ModelLevels& levels, const CellInput& in,
+                     const CeIsv& isv);
+
+/// Step 0 of update_cell (strength on): the frame's strain predicted at n+1 by the elastic trial
+/// a* = a_n + dt D'/rho_{n+1/2} (`a_trial`; strength off: a* = a_n and the frame keeps a_n) and
+/// its stress return. False when the return does not converge (`iterations`: its Newton steps).
+bool predict_strain(Frame& f, const CellInput& in, const CeIsv& isv, eos::Deviator5& a_trial,
+                    int& iterations);
+
 /// Extra variables at trial (theta, chi) under the convention e1_ij = 0 (docs/model.md section 2):
 /// lambda = -a, e = (1 - theta) a.
 inline eos::MixtureIsv trial_isv(const Frame& f, double theta, double chi) {

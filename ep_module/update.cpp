@@ -243,6 +243,35 @@ Returned returned_strain(const UpdateConstants& k, const ModelLevels& levels, co
 
 }  // namespace
 
+Frame kinetics_frame(const UpdateConstants& k, const ModelLevels& levels, const CellInput& in,
+                     const CeIsv& isv) {
+  Frame f{k, levels, in.rho_new, isv.S_old, in.dt, isv.theta, isv.chi, {}, isv.c};
+  for (int i = 0; i < 5; ++i) f.a[i] = isv.e[i] - isv.theta * isv.lambda[i];  // rho2 e2 = rho a
+  return f;
+}
+
+bool predict_strain(Frame& f, const CellInput& in, const CeIsv& isv, Deviator5& a_trial,
+                    int& iterations) {
+  // The solid's elastic trial strain, a* = a_n + dt D'/rho_{n+1/2}, and its return with G2 at
+  // (rho_{n+1}, theta_n): the frame's strain at n+1. Pi0 carries the strain-energy term
+  // s2 : rho2 e2 / rho (eq. 8), which nearly cancels p2 - p1 on an elastic path; evaluated at
+  // the strain of n with the density of n+1 (a state off the path) it is off by O(dt) and the
+  // backward-Euler theta then moves against the force the energy sees: entropy falls.
+  iterations = 0;
+  a_trial = f.a;
+  if (!f.levels.strength) return true;
+  const double rho_half = 0.5 * (isv.rho_old + in.rho_new);
+  const Deviator5 Dd = deviatoric(in.D);
+  for (int i = 0; i < 5; ++i) a_trial[i] = f.a[i] + in.dt * Dd[i] / rho_half;
+  const double rho2 = in.rho_new * (1.0 - isv.c) / (1.0 - isv.theta);
+  const Returned predicted =
+      returned_strain(f.k, f.levels, in, eos::solid_shear_modulus(f.k.eos.solid, rho2), a_trial);
+  iterations = predicted.iterations;
+  if (!predicted.converged) return false;
+  f.a = predicted.a;
+  return true;
+}
+
 CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, const CellInput& in,
                        CeIsv& isv) {
   CellResult out;
@@ -250,30 +279,13 @@ CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, cons
     out.status = UpdateStatus::kBadInput;
     return out;
   }
-  Frame f{k, levels, in.rho_new, isv.S_old, in.dt, isv.theta, isv.chi, {}, isv.c};
-  for (int i = 0; i < 5; ++i) f.a[i] = isv.e[i] - isv.theta * isv.lambda[i];  // rho2 e2 = rho a
-
-  // 0. The solid's elastic trial strain, a* = a_n + dt D'/rho_{n+1/2}, and its return with G2 at
-  // (rho_{n+1}, theta_n): the frame's strain at n+1. Pi0 carries the strain-energy term
-  // s2 : rho2 e2 / rho (eq. 8), which nearly cancels p2 - p1 on an elastic path; evaluated at
-  // the strain of n with the density of n+1 (a state off the path) it is off by O(dt) and the
-  // backward-Euler theta then moves against the force the energy sees: entropy falls.
-  Deviator5 a_trial = f.a;
+  Frame f = kinetics_frame(k, levels, in, isv);
+  Deviator5 a_trial;
   int predictor_iterations = 0;
-  if (levels.strength) {
-    const double rho_half = 0.5 * (isv.rho_old + in.rho_new);
-    const Deviator5 Dd = deviatoric(in.D);
-    for (int i = 0; i < 5; ++i) a_trial[i] = f.a[i] + in.dt * Dd[i] / rho_half;
-    const double rho2 = in.rho_new * (1.0 - isv.c) / (1.0 - isv.theta);
-    const Returned predicted =
-        returned_strain(k, levels, in, eos::solid_shear_modulus(k.eos.solid, rho2), a_trial);
-    if (!predicted.converged) {
-      out.status = UpdateStatus::kNoConvergence;
-      out.strength_iterations = predicted.iterations;
-      return out;
-    }
-    predictor_iterations = predicted.iterations;
-    f.a = predicted.a;
+  if (!predict_strain(f, in, isv, a_trial, predictor_iterations)) {
+    out.status = UpdateStatus::kNoConvergence;
+    out.strength_iterations = predictor_iterations;
+    return out;
   }
 
   // 1-2. theta and chi at n+1 (VEREXD). The full model (kinetic compaction and kinetic heat

@@ -97,6 +97,26 @@ TEST(CoupledKinetics, JacobianMatchesCentralDifferences) {
   EXPECT_GT(compacting, 50);
 }
 
+/// |F1| / min(theta, 1 - theta) and |F2| / max(1, |r|) of the kinetic residual at the
+/// update's (theta, chi) at n+1: r from chi by the residual's own linear map chi(r).
+double residual_at(const Material& m, const Cell& c, double theta, double chi) {
+  const UpdateConstants k = update_constants(m);
+  const ModelLevels levels;
+  Frame f = kinetics_frame(k, levels, c.in, c.isv);
+  eos::Deviator5 a_trial;
+  int iterations = 0;
+  if (!predict_strain(f, c.in, c.isv, a_trial, iterations)) return INFINITY;
+  const double theta0 = theta0_of_pressure(k.compaction, c.in.p_old);
+  const KineticResidual at0 = kinetic_residual(f, theta0, theta, 0.0);
+  const KineticResidual at1 = kinetic_residual(f, theta0, theta, 1.0);
+  if (!at0.valid || !at1.valid) return INFINITY;
+  const double r = (chi - at0.chi) / (at1.chi - at0.chi);
+  const KineticResidual x = kinetic_residual(f, theta0, theta, r);
+  if (!x.valid) return INFINITY;
+  return std::max(std::abs(x.F[0]) / std::min(theta, 1.0 - theta),
+                  std::abs(x.F[1]) / std::max(1.0, std::abs(r)));
+}
+
 TEST(CoupledKinetics, SameRootAsTheNestedSolve) {
   const Material m = sand();
   const UpdateConstants k = update_constants(m);
@@ -118,11 +138,15 @@ TEST(CoupledKinetics, SameRootAsTheNestedSolve) {
       // of them, the coupled Newton from theta_n takes the one next to theta_n.
       EXPECT_LT(std::abs(a.theta - c.isv.theta), std::abs(b.theta - c.isv.theta));
       EXPECT_GT(c.in.dt, 1e-4) << "theta_n " << c.isv.theta;
+      // and both are roots of the backward-Euler equations, not a solver's stray stop
+      EXPECT_LT(residual_at(m, c, a.theta, a.chi), 1e-9) << "coupled, theta " << a.theta;
+      EXPECT_LT(residual_at(m, c, b.theta, b.chi), 1e-9) << "nested, theta " << b.theta;
       ++other_root;
       continue;
     }
     // both within the solver tolerance (1e-13 min(theta, 1-theta)) of one root
     EXPECT_NEAR(a.theta, b.theta, 1e-12 * c.isv.theta);
+    EXPECT_LT(residual_at(m, c, a.theta, a.chi), 1e-9) << "theta " << a.theta;
     const double chi_scale = std::abs(c.isv.chi) + std::abs(c.isv.S_old);
     EXPECT_NEAR(a.chi, b.chi, 1e-11 * chi_scale);
     EXPECT_NEAR(ra.entropy_production, rb.entropy_production,
