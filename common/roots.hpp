@@ -32,6 +32,8 @@ RootResult newton_in_bracket(G&& g_and_slope, double lo, double hi, double x0, d
   RootResult r;
   double x = x0, slope = 0.0;
   double g = g_and_slope(x, slope);
+  if (g == 0.0) return {x, g, 0, true};
+  if (x > lo && x < hi) (g > 0.0 ? hi : lo) = x;  // a start inside the bracket narrows it
   for (int it = 1; it <= max_iterations; ++it) {
     r.iterations = it;
     double next = x - g / slope;
