@@ -22,13 +22,13 @@ namespace ver::hydro2d {
 struct State2d {
   double t = 0.0;
   long cycle = 0;
-  double dt_prev = 0.0;   // the step that produced the node velocities (0 before cycle 1)
+  double dt_prev = 0.0;   // the last step (0 before cycle 1)
   RzMesh mesh;            // the fixed (Eulerian) grid; cells c = j nr + i, nodes n = j (nr+1) + i
   std::vector<double> r;  // node positions, mesh.nodes() each, cm
   std::vector<double> z;
-  std::vector<double> ur;  // node velocities at the half step t - dt_prev / 2, cm/s
+  std::vector<double> ur;  // node velocities at t (the step is a predictor-corrector), cm/s
   std::vector<double> uz;
-  std::vector<double> q;  // artificial viscosity of the last half step, per cell, dyn/cm2
+  std::vector<double> q;  // edge viscosity of the last step, largest edge per cell, dyn/cm2
   std::vector<hydro::MaterialField> mats;
   hydro::Balance balance;  // the 1D host's running sums (per unit area there, cm3-based here)
   hydro::Counters counters;

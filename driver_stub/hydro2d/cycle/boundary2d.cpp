@@ -1,0 +1,110 @@
+#include "driver_stub/hydro2d/cycle/boundary2d.hpp"
+
+#include <algorithm>
+#include <numbers>
+
+namespace ver::hydro2d {
+
+namespace {
+
+constexpr double kTinyMass = 1e-300;
+
+bool constrains(Boundary2d b) {
+  return b == Boundary2d::kAxis || b == Boundary2d::kWall;
+}
+
+/// Adds the exterior force of one transmissive boundary edge (p -> q, counterclockwise in its
+/// cell) to its two nodes. `normal_r`: the side's normal is along r (else along z).
+void edge_force(Work2d& w, const State2d& s, int p, int q, double p_ext, double z_imp,
+                bool normal_r) {
+  const double dr = s.r[q] - s.r[p], dz = s.z[q] - s.z[p];
+  const double nr = dz, nz = -dr;  // outward normal times the edge's length
+  const bool axisymmetric = s.mesh.geometry == Geometry::kAxisymmetric;
+  for (int end = 0; end < 2; ++end) {
+    const int a = end == 0 ? p : q, b = end == 0 ? q : p;
+    const double weight =
+        axisymmetric ? 2.0 * std::numbers::pi * (2.0 * s.r[a] + s.r[b]) / 6.0 : 0.5;
+    const double ar = weight * nr, az = weight * nz;
+    w.ext_r[a] -= p_ext * ar;
+    w.ext_z[a] -= p_ext * az;
+    if (normal_r)
+      w.imp_r[a] += z_imp * std::abs(ar);
+    else
+      w.imp_z[a] += z_imp * std::abs(az);
+  }
+}
+
+void exterior_forces(Host2d& h) {
+  Work2d& w = h.work;
+  const State2d& s = h.state;
+  const RzMesh& m = s.mesh;
+  std::fill(w.ext_r.begin(), w.ext_r.end(), 0.0);
+  std::fill(w.ext_z.begin(), w.ext_z.end(), 0.0);
+  std::fill(w.imp_r.begin(), w.imp_r.end(), 0.0);
+  std::fill(w.imp_z.begin(), w.imp_z.end(), 0.0);
+  const int nr = m.nr, nz = m.nz;
+  auto impedance = [&](int c) { return w.rho_cell[c] * w.c_cell[c]; };
+  if (h.side(Side::kRLow) == Boundary2d::kTransmissive)
+    for (int j = 0; j < nz; ++j) {
+      const int c = m.cell(0, j);
+      edge_force(w, s, m.node(0, j + 1), m.node(0, j), w.p_ext[j], impedance(c), true);
+    }
+  if (h.side(Side::kRHigh) == Boundary2d::kTransmissive)
+    for (int j = 0; j < nz; ++j) {
+      const int c = m.cell(nr - 1, j);
+      edge_force(w, s, m.node(nr, j), m.node(nr, j + 1), w.p_ext[nz + j], impedance(c), true);
+    }
+  if (h.side(Side::kZLow) == Boundary2d::kTransmissive)
+    for (int i = 0; i < nr; ++i) {
+      const int c = m.cell(i, 0);
+      edge_force(w, s, m.node(i, 0), m.node(i + 1, 0), w.p_ext[2 * nz + i], impedance(c), false);
+    }
+  if (h.side(Side::kZHigh) == Boundary2d::kTransmissive)
+    for (int i = 0; i < nr; ++i) {
+      const int c = m.cell(i, nz - 1);
+      edge_force(w, s, m.node(i + 1, nz), m.node(i, nz), w.p_ext[2 * nz + nr + i], impedance(c),
+                 false);
+    }
+}
+
+}  // namespace
+
+void constrain_velocities(const Setup2d& setup, const RzMesh& m, double* ur, double* uz) {
+  const auto side = [&](Side s) { return setup.sides[static_cast<int>(s)]; };
+  for (int j = 0; j <= m.nz; ++j) {
+    if (constrains(side(Side::kRLow))) ur[m.node(0, j)] = 0.0;
+    if (constrains(side(Side::kRHigh))) ur[m.node(m.nr, j)] = 0.0;
+  }
+  for (int i = 0; i <= m.nr; ++i) {
+    if (constrains(side(Side::kZLow))) uz[m.node(i, 0)] = 0.0;
+    if (constrains(side(Side::kZHigh))) uz[m.node(i, m.nz)] = 0.0;
+  }
+}
+
+double update_velocities(Host2d& h, double dt) {
+  Work2d& w = h.work;
+  State2d& s = h.state;
+  exterior_forces(h);
+  const int nn = s.mesh.nodes();
+  for (int n = 0; n < nn; ++n) {
+    const double m = w.node_mass[n];
+    if (!(m > kTinyMass)) {
+      s.ur[n] = 0.0;
+      s.uz[n] = 0.0;
+      continue;
+    }
+    const double ar = 0.5 * dt * w.imp_r[n] / m, az = 0.5 * dt * w.imp_z[n] / m;
+    s.ur[n] = (w.ur0[n] * (1.0 - ar) + dt * (w.fr[n] + w.ext_r[n]) / m) / (1.0 + ar);
+    s.uz[n] = (w.uz0[n] * (1.0 - az) + dt * (w.fz[n] + w.ext_z[n]) / m) / (1.0 + az);
+  }
+  constrain_velocities(h.setup, s.mesh, s.ur.data(), s.uz.data());
+  double work = 0.0;
+  for (int n = 0; n < nn; ++n) {
+    if (w.ext_r[n] == 0.0 && w.ext_z[n] == 0.0 && w.imp_r[n] == 0.0 && w.imp_z[n] == 0.0) continue;
+    const double mr = 0.5 * (w.ur0[n] + s.ur[n]), mz = 0.5 * (w.uz0[n] + s.uz[n]);
+    work += dt * ((w.ext_r[n] - w.imp_r[n] * mr) * mr + (w.ext_z[n] - w.imp_z[n] * mz) * mz);
+  }
+  return work;
+}
+
+}  // namespace ver::hydro2d

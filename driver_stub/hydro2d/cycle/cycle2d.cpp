@@ -1,0 +1,92 @@
+#include "driver_stub/hydro2d/cycle/cycle2d.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "driver_stub/hydro2d/cycle/lagrange2d.hpp"
+#include "driver_stub/hydro2d/cycle/thermo2d.hpp"
+
+namespace ver::hydro2d {
+
+namespace {
+
+Failure2d check_state(const Host2d& h) {
+  const State2d& s = h.state;
+  for (int k = 0; k < h.nmat(); ++k) {
+    const hydro::MaterialField& f = s.mats[k];
+    for (int c = 0; c < s.mesh.cells(); ++c) {
+      if (!f.present(c)) continue;
+      if (!(std::isfinite(f.rho[c]) && std::isfinite(f.e[c]) && std::isfinite(f.p[c]) &&
+            std::isfinite(f.T[c]))) {
+        Failure2d fail;
+        fail.failed = true;
+        fail.cell = c;
+        fail.material = k;
+        fail.reason = "a non-finite value in the state";
+        return fail;
+      }
+    }
+  }
+  for (std::size_t n = 0; n < s.ur.size(); ++n)
+    if (!(std::isfinite(s.ur[n]) && std::isfinite(s.uz[n]))) {
+      Failure2d fail;
+      fail.failed = true;
+      fail.reason = fmt::format("a non-finite velocity at node {}", n);
+      return fail;
+    }
+  return {};
+}
+
+Failure2d attempt(Host2d& h, double dt) {
+  if (Failure2d f = lagrange_step(h, dt); f.failed) return f;
+  if (Failure2d f = finish_thermo2d(h); f.failed) return f;
+  return check_state(h);
+}
+
+}  // namespace
+
+CycleReport2d run_cycle2d(Host2d& h, double t_target) {
+  CycleReport2d report;
+  report.step = choose_dt2d(h, t_target);
+  h.snapshot = h.state;
+  double dt = report.step.dt;
+  Failure2d fail;
+  for (int a = 0; a <= h.setup.control.retries; ++a) {
+    report.attempts = a + 1;
+    fail = attempt(h, dt);
+    if (!fail.failed) break;
+    const long retries = h.state.counters.retries + 1;
+    h.state = h.snapshot;
+    h.state.counters.retries = retries;
+    dt *= 0.25;
+  }
+  State2d& s = h.state;
+  if (fail.failed) {
+    const int c = std::max(fail.cell, 0);
+    const int i = c % s.mesh.nr, j = c / s.mesh.nr;
+    throw CycleError2d(fmt::format(
+        "cycle {} at t = {:.6e} s failed {} times (last dt = {:.3e} s): cell ({}, {}){}{}: {}",
+        s.cycle + 1, s.t, report.attempts, 4.0 * dt, i, j, fail.material >= 0 ? ", material " : "",
+        fail.material >= 0 ? h.setup.materials[fail.material].name : std::string(), fail.reason));
+  }
+  report.step.dt = dt;
+  const double t0 = h.snapshot.t;
+  s.t = dt >= t_target - t0 ? t_target : t0 + dt;
+  s.cycle += 1;
+  s.dt_prev = dt;
+  s.counters.dt_min = s.counters.dt_min > 0.0 ? std::min(s.counters.dt_min, dt) : dt;
+  s.counters.dt_max = std::max(s.counters.dt_max, dt);
+  return report;
+}
+
+void advance2d(Host2d& h, double t_end, long max_cycles) {
+  while (h.state.t < t_end) {
+    if (h.state.cycle >= max_cycles)
+      throw CycleError2d(fmt::format("{} cycles reached at t = {:.6e} s before t = {:.6e} s",
+                                     max_cycles, h.state.t, t_end));
+    run_cycle2d(h, t_end);
+  }
+}
+
+}  // namespace ver::hydro2d

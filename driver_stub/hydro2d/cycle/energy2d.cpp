@@ -1,0 +1,78 @@
+#include "driver_stub/hydro2d/cycle/energy2d.hpp"
+
+#include <algorithm>
+
+#include "driver_stub/hydro/cycle/volume_share.hpp"
+#include "driver_stub/hydro2d/mesh/volume_gradient.hpp"
+
+namespace ver::hydro2d {
+
+namespace {
+
+/// dt sum_k f_k . (u_k(n) + u_k(n+1)) / 2 of a cell's eight corner force components.
+double corner_work(const double* f, const std::array<int, 4>& nodes, const Work2d& w,
+                   const State2d& s, double dt) {
+  double work = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    const int n = nodes[k];
+    work += f[2 * k] * 0.5 * (w.ur0[n] + s.ur[n]) + f[2 * k + 1] * 0.5 * (w.uz0[n] + s.uz[n]);
+  }
+  return dt * work;
+}
+
+}  // namespace
+
+Failure2d update_materials(Host2d& h, double dt) {
+  State2d& s = h.state;
+  Work2d& w = h.work;
+  const RzMesh& m = s.mesh;
+  const int nm = h.nmat();
+  double vm[hydro::kMaxMaterials], pm[hydro::kMaxMaterials], km[hydro::kMaxMaterials];
+  for (int j = 0; j < m.nz; ++j)
+    for (int i = 0; i < m.nr; ++i) {
+      const int c = m.cell(i, j);
+      const std::array<int, 4> nodes = quad_nodes(m.nr, i, j);
+      const double work_p = corner_work(w.fp.data() + 8L * c, nodes, w, s, dt);
+      const double heat = -corner_work(w.fq.data() + 8L * c, nodes, w, s, dt);
+      double mass = 0.0;
+      for (int k = 0; k < nm; ++k) {
+        const hydro::MaterialField& f = s.mats[k];
+        vm[k] = f.vol[c];
+        pm[k] = f.p[c];
+        km[k] = f.present(c) ? f.rho[c] * f.cs[c] * f.cs[c] : 0.0;
+        mass += f.mass[c];
+      }
+      hydro::share_volume(nm, w.v0[c], w.v1[c], vm, pm, km);
+      double assigned = 0.0, compressed = 0.0;
+      for (int k = 0; k < nm; ++k) {
+        const hydro::MaterialField& f = s.mats[k];
+        if (!f.present(c)) continue;
+        if (!(vm[k] > 0.0)) {
+          Failure2d fail;
+          fail.failed = true;
+          fail.cell = c;
+          fail.material = k;
+          fail.reason = "material volume not positive after the move";
+          return fail;
+        }
+        const double dv = vm[k] - f.vol[c];
+        assigned -= w.mats[k].p_half[c] * dv;
+        compressed += std::max(-dv, 0.0);
+      }
+      const double remainder = -work_p - assigned;
+      for (int k = 0; k < nm; ++k) {
+        hydro::MaterialField& f = s.mats[k];
+        if (!f.present(c)) continue;
+        const double dv = vm[k] - f.vol[c];
+        const double by_mass = f.mass[c] / mass;
+        const double heat_share = compressed > 0.0 ? std::max(-dv, 0.0) / compressed : by_mass;
+        const double de = -w.mats[k].p_half[c] * dv + remainder * by_mass + heat * heat_share;
+        f.e[c] += de / f.mass[c];
+        f.vol[c] = vm[k];
+        f.rho[c] = f.mass[c] / vm[k];
+      }
+    }
+  return {};
+}
+
+}  // namespace ver::hydro2d

@@ -1,0 +1,58 @@
+// The 2D host: the set-up, the state and the per-cycle work arrays, allocated once. The parts
+// of a cycle are free functions in their own files (timestep2d, lagrange2d, forces2d,
+// boundary2d, energy2d, thermo2d).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "driver_stub/hydro/cycle/runs.hpp"
+#include "driver_stub/hydro2d/cycle/setup2d.hpp"
+#include "driver_stub/hydro2d/cycle/state2d.hpp"
+
+namespace ver::hydro2d {
+
+/// Why a step failed (the cycle is then repeated with a smaller step).
+struct Failure2d {
+  bool failed = false;
+  int cell = -1;
+  int material = -1;
+  std::string reason;
+};
+
+/// Per-material work arrays of a cycle (dense over the cells).
+struct MaterialWork2d {
+  std::vector<double> vol_half, rho_half, e_half, p_half, T_half, cs_half, dpde;
+  std::vector<hydro::Run> runs;  // runs of present cells along rows
+};
+
+struct Work2d {
+  std::vector<double> r0, z0, ur0, uz0;   // nodes at the start of the step
+  std::vector<double> node_mass, fr, fz;  // node masses and forces
+  std::vector<double> ext_r, ext_z;       // exterior forces of the sides (explicit part), dyn
+  std::vector<double> imp_r, imp_z;       // transmissive sides: impedance times area, g/s
+  std::vector<double> v0, v_half, v1;     // cell volumes at n, n + 1/2, n + 1
+  std::vector<double> p_cell, rho_cell, c_cell;  // cell pressure, density, sound speed at n + 1/2
+  std::vector<double> fp, fq;  // corner forces of pressure and viscosity: 8 per cell (r, z of 4)
+  std::vector<double> p_ext;   // the boundary cells' initial pressure: r-low and r-high sides
+                               // (nz each, by row), then z-low and z-high (nr each, by column)
+  std::vector<MaterialWork2d> mats;
+};
+
+struct Host2d {
+  Setup2d setup;
+  State2d state;
+  State2d snapshot;  // the start of the cycle, for a repeated step
+  Work2d work;
+  int nmat() const { return static_cast<int>(setup.materials.size()); }
+  Boundary2d side(Side s) const { return setup.sides[static_cast<int>(s)]; }
+};
+
+/// The host of a set-up: the mesh, the regions' materials and velocities, the initial
+/// thermodynamic state and the initial mass and energy. Throws std::invalid_argument naming
+/// the bad value (a mesh error, an axis side off r = 0, a region without material, no
+/// material in a cell: the 2D host has no void yet).
+Host2d make_host2d(const Setup2d& setup);
+
+}  // namespace ver::hydro2d

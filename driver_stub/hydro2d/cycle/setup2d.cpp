@@ -1,0 +1,158 @@
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "driver_stub/hydro2d/cycle/balance2d.hpp"
+#include "driver_stub/hydro2d/cycle/boundary2d.hpp"
+#include "driver_stub/hydro2d/cycle/host2d.hpp"
+#include "driver_stub/hydro2d/cycle/thermo2d.hpp"
+
+namespace ver::hydro2d {
+
+namespace {
+
+bool inside(const Region2d& g, double r, double z) {
+  return r >= g.r_lo && r <= g.r_hi && z >= g.z_lo && z <= g.z_hi;
+}
+
+void check_setup(const Setup2d& s) {
+  const bool axis_low = s.sides[static_cast<int>(Side::kRLow)] == Boundary2d::kAxis;
+  if (axis_low != (s.geometry == Geometry::kAxisymmetric && s.r0 == 0.0))
+    throw std::invalid_argument(fmt::format(
+        "boundary: the r-low side is the axis exactly when the mesh is axisymmetric with r0 = 0 "
+        "(r0 = {} cm)",
+        s.r0));
+  for (int k = 1; k < 4; ++k)
+    if (s.sides[k] == Boundary2d::kAxis)
+      throw std::invalid_argument("boundary: only the r-low side can be the axis");
+  if (s.materials.empty() || static_cast<int>(s.materials.size()) > hydro::kMaxMaterials)
+    throw std::invalid_argument(
+        fmt::format("materials: {} (1 .. {})", s.materials.size(), hydro::kMaxMaterials));
+  for (std::size_t g = 0; g < s.regions.size(); ++g) {
+    const Region2d& r = s.regions[g];
+    if (r.material < 0 || r.material >= static_cast<int>(s.materials.size()))
+      throw std::invalid_argument(
+          fmt::format("region {}: material {} does not exist", g + 1, r.material));
+    if (!(r.rho > 0.0) || !std::isfinite(r.rho))
+      throw std::invalid_argument(fmt::format("region {}: density {} g/cm3", g + 1, r.rho));
+  }
+}
+
+void resize_work(Host2d& h) {
+  const auto nc = static_cast<std::size_t>(h.state.mesh.cells());
+  const auto nn = static_cast<std::size_t>(h.state.mesh.nodes());
+  Work2d& w = h.work;
+  for (auto* a : {&w.r0, &w.z0, &w.ur0, &w.uz0, &w.node_mass, &w.fr, &w.fz, &w.ext_r, &w.ext_z,
+                  &w.imp_r, &w.imp_z})
+    a->assign(nn, 0.0);
+  for (auto* a : {&w.v0, &w.v_half, &w.v1, &w.p_cell, &w.rho_cell, &w.c_cell}) a->assign(nc, 0.0);
+  w.fp.assign(8 * nc, 0.0);
+  w.fq.assign(8 * nc, 0.0);
+  w.p_ext.assign(2 * static_cast<std::size_t>(h.state.mesh.nr + h.state.mesh.nz), 0.0);
+  w.mats.resize(h.setup.materials.size());
+  for (MaterialWork2d& m : w.mats) {
+    for (auto* a : {&m.vol_half, &m.rho_half, &m.e_half, &m.p_half, &m.T_half, &m.cs_half, &m.dpde})
+      a->assign(nc, 0.0);
+    m.runs.reserve(nc);
+  }
+}
+
+void fill_cells(Host2d& h) {
+  State2d& s = h.state;
+  const RzMesh& m = s.mesh;
+  for (int j = 0; j < m.nz; ++j)
+    for (int i = 0; i < m.nr; ++i) {
+      const double rc = 0.5 * (m.r[i] + m.r[i + 1]), zc = 0.5 * (m.z[j] + m.z[j + 1]);
+      const Region2d* owner = nullptr;
+      for (const Region2d& g : h.setup.regions)
+        if (inside(g, rc, zc)) owner = &g;
+      if (owner == nullptr)
+        throw std::invalid_argument(fmt::format(
+            "regions: cell ({}, {}) at r = {} cm, z = {} cm has no material", i, j, rc, zc));
+      const int c = m.cell(i, j);
+      hydro::MaterialField& f = s.mats[owner->material];
+      f.vol[c] = m.cell_volume(i, j);
+      f.rho[c] = owner->rho;
+      f.mass[c] = owner->rho * f.vol[c];
+      f.e[c] = owner->e >= 0.0
+                   ? owner->e
+                   : energy_at_pressure(h.setup.materials[owner->material], owner->rho, owner->p);
+    }
+}
+
+void fill_velocities(Host2d& h) {
+  State2d& s = h.state;
+  for (std::size_t n = 0; n < s.r.size(); ++n)
+    for (const Region2d& g : h.setup.regions) {
+      if (!inside(g, s.r[n], s.z[n])) continue;
+      s.ur[n] = g.ur;
+      s.uz[n] = g.uz;
+      if (g.velocity == VelocityField::kCylindrical) {
+        s.ur[n] = s.r[n] > 0.0 ? -g.speed : 0.0;
+        s.uz[n] = 0.0;
+      } else if (g.velocity == VelocityField::kSpherical) {
+        const double dz = s.z[n] - g.z_centre, d = std::hypot(s.r[n], dz);
+        s.ur[n] = d > 0.0 ? -g.speed * s.r[n] / d : 0.0;
+        s.uz[n] = d > 0.0 ? -g.speed * dz / d : 0.0;
+      }
+    }
+  constrain_velocities(h.setup, s.mesh, s.ur.data(), s.uz.data());
+}
+
+/// The boundary cells' initial pressures (the transmissive sides' exterior).
+void record_exterior(Host2d& h) {
+  const RzMesh& m = h.state.mesh;
+  auto pressure = [&](int c) {
+    double p = 0.0;
+    for (const auto& f : h.state.mats)
+      if (f.present(c)) p += f.vol[c] / m.cell_volume(c % m.nr, c / m.nr) * f.p[c];
+    return p;
+  };
+  for (int j = 0; j < m.nz; ++j) {
+    h.work.p_ext[j] = pressure(m.cell(0, j));
+    h.work.p_ext[m.nz + j] = pressure(m.cell(m.nr - 1, j));
+  }
+  for (int i = 0; i < m.nr; ++i) {
+    h.work.p_ext[2 * m.nz + i] = pressure(m.cell(i, 0));
+    h.work.p_ext[2 * m.nz + m.nr + i] = pressure(m.cell(i, m.nz - 1));
+  }
+}
+
+}  // namespace
+
+Host2d make_host2d(const Setup2d& setup) {
+  check_setup(setup);
+  Host2d h;
+  h.setup = setup;
+  State2d& s = h.state;
+  s.mesh =
+      make_uniform_mesh(setup.geometry, setup.r0, setup.r1, setup.nr, setup.z0, setup.z1, setup.nz);
+  const RzMesh& m = s.mesh;
+  const auto nn = static_cast<std::size_t>(m.nodes());
+  s.r.resize(nn);
+  s.z.resize(nn);
+  for (int j = 0; j <= m.nz; ++j)
+    for (int i = 0; i <= m.nr; ++i) {
+      s.r[m.node(i, j)] = m.r[i];
+      s.z[m.node(i, j)] = m.z[j];
+    }
+  s.ur.assign(nn, 0.0);
+  s.uz.assign(nn, 0.0);
+  s.q.assign(static_cast<std::size_t>(m.cells()), 0.0);
+  s.mats.resize(setup.materials.size());
+  for (auto& f : s.mats) f.resize(m.cells(), 0);
+  resize_work(h);
+  fill_cells(h);
+  fill_velocities(h);
+  if (Failure2d f = finish_thermo2d(h); f.failed)
+    throw std::invalid_argument(fmt::format("initial state: cell {}: {}", f.cell, f.reason));
+  record_exterior(h);
+  const Totals2d t = totals(s);
+  s.initial_mass = t.mass;
+  s.initial_energy = t.total();
+  h.snapshot = s;
+  return h;
+}
+
+}  // namespace ver::hydro2d

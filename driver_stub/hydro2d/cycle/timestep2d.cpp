@@ -1,0 +1,88 @@
+#include "driver_stub/hydro2d/cycle/timestep2d.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "driver_stub/hydro2d/mesh/volume_gradient.hpp"
+
+namespace ver::hydro2d {
+
+Step2d choose_dt2d(const Host2d& h, double t_target) {
+  const State2d& s = h.state;
+  const RzMesh& m = s.mesh;
+  const Control2d& ctl = h.setup.control;
+  Step2d best;
+  best.dt = std::numeric_limits<double>::infinity();
+  std::array<double, 4> qr, qz, vr, vz;
+  for (int j = 0; j < m.nz; ++j)
+    for (int i = 0; i < m.nr; ++i) {
+      const int c = m.cell(i, j);
+      double c2 = 0.0;
+      bool filled = false;
+      for (const auto& f : s.mats) {
+        if (!f.present(c) || !(f.rho[c] > 0.0)) continue;
+        filled = true;
+        c2 = std::max({c2, f.cs[c] * f.cs[c], f.usm[c] / f.rho[c]});
+      }
+      if (!filled) continue;
+      gather_quad(m.nr, i, j, s.r.data(), s.z.data(), qr, qz);
+      gather_quad(m.nr, i, j, s.ur.data(), s.uz.data(), vr, vz);
+      double length = std::numeric_limits<double>::infinity(), du = 0.0;
+      for (int k = 0; k < 4; ++k) {
+        const int b = (k + 1) % 4;
+        const double dr = qr[b] - qr[k], dz = qz[b] - qz[k];
+        const double dur = vr[b] - vr[k], duz = vz[b] - vz[k];
+        length = std::min(length, std::hypot(dr, dz));
+        if (dur * dr + duz * dz < 0.0) du = std::max(du, std::hypot(dur, duz));
+      }
+      const double cc = std::sqrt(c2);
+      const double b = du > 0.0 ? ctl.q_quad * du + ctl.q_lin * cc : 0.0;
+      const double rate = b + std::sqrt(b * b + c2);
+      if (rate > 0.0) {
+        const double dt = ctl.cfl * length / rate;
+        if (dt < best.dt) {
+          best.dt = dt;
+          best.cell = c;
+          best.reason = rate - cc > cc ? "viscosity" : "sound speed";
+        }
+      }
+      const QuadGradient g = quad_gradient(m.geometry, qr, qz);
+      double dvdt = 0.0;
+      for (int k = 0; k < 4; ++k) dvdt += g.dr[k] * vr[k] + g.dz[k] * vz[k];
+      if (std::abs(dvdt) > 0.0) {
+        const double dt = ctl.dv_max * g.volume / std::abs(dvdt);
+        if (dt < best.dt) {
+          best.dt = dt;
+          best.cell = c;
+          best.reason = "volume";
+        }
+      }
+    }
+  if (!std::isfinite(best.dt)) {
+    best.dt = t_target - s.t;
+    best.reason = "output";
+  }
+  if (s.dt_prev > 0.0 && best.dt > ctl.dt_growth * s.dt_prev) {
+    best.dt = ctl.dt_growth * s.dt_prev;
+    best.reason = "growth";
+  }
+  if (s.dt_prev <= 0.0 && ctl.dt_initial > 0.0 && best.dt > ctl.dt_initial) {
+    best.dt = ctl.dt_initial;
+    best.reason = "dtinit";
+  }
+  if (best.dt > ctl.dt_max) {
+    best.dt = ctl.dt_max;
+    best.reason = "dtmax";
+  }
+  const double left = t_target - s.t;
+  if (best.dt >= left) {
+    best.dt = left;
+    best.reason = "output";
+  } else if (2.0 * best.dt > left) {
+    best.dt = 0.5 * left;
+  }
+  return best;
+}
+
+}  // namespace ver::hydro2d
