@@ -27,7 +27,7 @@ double energy_error(const State2d& s) {
   const double w = s.balance.boundary_work;
   double scale = std::abs(s.initial_energy);
   if (!(scale > 0.0)) scale = std::max(std::abs(w), totals(s).kinetic);
-  return scale > 0.0 ? (e - s.initial_energy - w) / scale : 0.0;
+  return scale > 0.0 ? (e - s.initial_energy - w + s.balance.energy_removed) / scale : 0.0;
 }
 
 }  // namespace ver::hydro2d

@@ -16,8 +16,8 @@ struct Totals2d {
 
 Totals2d totals(const State2d& s);
 
-/// (E - E0 - W_boundary) / E0 with E0 the initial total energy (or, when that is zero, the
-/// largest of |W_boundary| and the kinetic energy).
+/// (E - E0 - W_boundary + removed) / E0 with E0 the initial total energy (or, when that is zero,
+/// the largest of |W_boundary| and the kinetic energy).
 double energy_error(const State2d& s);
 
 }  // namespace ver::hydro2d

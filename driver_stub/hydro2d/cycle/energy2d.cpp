@@ -1,6 +1,7 @@
 #include "driver_stub/hydro2d/cycle/energy2d.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "driver_stub/hydro/cycle/volume_share.hpp"
 #include "driver_stub/hydro2d/mesh/volume_gradient.hpp"
@@ -8,6 +9,10 @@
 namespace ver::hydro2d {
 
 namespace {
+
+/// A negative energy this small against the cell's energies is round-off (in cold gas, the
+/// viscous work of velocity noise): it is set to zero and the balance records the energy added.
+constexpr double kRoundOff = 1e-12;
 
 /// dt sum_k f_k . (u_k(n) + u_k(n+1)) / 2 of a cell's eight corner force components.
 double corner_work(const double* f, const std::array<int, 4>& nodes, const Work2d& w,
@@ -60,6 +65,11 @@ Failure2d update_materials(Host2d& h, double dt) {
         compressed += std::max(-dv, 0.0);
       }
       const double remainder = -work_p - assigned;
+      double kinetic = 0.0;  // the largest specific kinetic energy of the cell's nodes
+      for (int n : nodes) {
+        const double mr = 0.5 * (w.ur0[n] + s.ur[n]), mz = 0.5 * (w.uz0[n] + s.uz[n]);
+        kinetic = std::max(kinetic, 0.5 * (mr * mr + mz * mz));
+      }
       for (int k = 0; k < nm; ++k) {
         hydro::MaterialField& f = s.mats[k];
         if (!f.present(c)) continue;
@@ -67,7 +77,13 @@ Failure2d update_materials(Host2d& h, double dt) {
         const double by_mass = f.mass[c] / mass;
         const double heat_share = compressed > 0.0 ? std::max(-dv, 0.0) / compressed : by_mass;
         const double de = -w.mats[k].p_half[c] * dv + remainder * by_mass + heat * heat_share;
-        f.e[c] += de / f.mass[c];
+        double e = f.e[c] + de / f.mass[c];
+        if (e < 0.0 &&
+            -e <= kRoundOff * std::max({std::abs(f.e[c]), std::abs(de / f.mass[c]), kinetic})) {
+          s.balance.energy_removed += e * f.mass[c];  // the energy the floor adds
+          e = 0.0;
+        }
+        f.e[c] = e;
         f.vol[c] = vm[k];
         f.rho[c] = f.mass[c] / vm[k];
       }

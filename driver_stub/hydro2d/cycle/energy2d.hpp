@@ -9,6 +9,10 @@
 //    pressure against the materials' own) goes to the materials by mass;
 //  - the viscous heat goes to the materials by their share of the compression (by mass when
 //    no material is compressed).
+// A material energy that comes out negative by round-off (below 1e-12 of the cell's specific
+// energies and kinetic energy: the viscous work of velocity noise in a cold gas) is set to
+// zero; the energy this adds is counted in balance.energy_removed (negative), so the balance
+// stays exact.
 #pragma once
 
 #include "driver_stub/hydro2d/cycle/host2d.hpp"
