@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "driver_stub/hydro/cycle/volume_share.hpp"
+#include "driver_stub/hydro2d/cycle/rows2d.hpp"
 #include "driver_stub/hydro2d/mesh/volume_gradient.hpp"
 
 namespace ver::hydro2d {
@@ -25,15 +26,14 @@ double corner_work(const double* f, const std::array<int, 4>& nodes, const Work2
   return dt * work;
 }
 
-}  // namespace
-
-Failure2d update_materials(Host2d& h, double dt) {
+/// update_materials on rows [j0, j1); the energy the round-off floor adds into `removed`.
+Failure2d update_rows(Host2d& h, double dt, int j0, int j1, double& removed) {
   State2d& s = h.state;
   Work2d& w = h.work;
   const RzMesh& m = s.mesh;
   const int nm = h.nmat();
   double vm[hydro::kMaxMaterials], pm[hydro::kMaxMaterials], km[hydro::kMaxMaterials];
-  for (int j = 0; j < m.nz; ++j)
+  for (int j = j0; j < j1; ++j)
     for (int i = 0; i < m.nr; ++i) {
       const int c = m.cell(i, j);
       const std::array<int, 4> nodes = quad_nodes(m.nr, i, j);
@@ -80,7 +80,7 @@ Failure2d update_materials(Host2d& h, double dt) {
         double e = f.e[c] + de / f.mass[c];
         if (e < 0.0 &&
             -e <= kRoundOff * std::max({std::abs(f.e[c]), std::abs(de / f.mass[c]), kinetic})) {
-          s.balance.energy_removed += e * f.mass[c];  // the energy the floor adds
+          removed += e * f.mass[c];  // the energy the floor adds
           e = 0.0;
         }
         f.e[c] = e;
@@ -89,6 +89,18 @@ Failure2d update_materials(Host2d& h, double dt) {
       }
     }
   return {};
+}
+
+}  // namespace
+
+Failure2d update_materials(Host2d& h, double dt) {
+  Work2d& w = h.work;
+  for_row_chunks(h, h.state.mesh.nz, [&](int chunk, int j0, int j1) {
+    w.chunk_removed[chunk] = 0.0;
+    w.chunk_failures[chunk] = update_rows(h, dt, j0, j1, w.chunk_removed[chunk]);
+  });
+  for (double removed : w.chunk_removed) h.state.balance.energy_removed += removed;
+  return first_failure(w.chunk_failures);
 }
 
 }  // namespace ver::hydro2d

@@ -81,10 +81,10 @@ double limiter(const EdgeDelta& e, const EdgeDelta& lo, const EdgeDelta& hi) {
 
 }  // namespace
 
-void pressure_forces(const RzMesh& mesh, const double* r, const double* z, const double* p_cell,
-                     double* fp, double* v) {
+void pressure_forces(const RzMesh& mesh, int j0, int j1, const double* r, const double* z,
+                     const double* p_cell, double* fp, double* v) {
   std::array<double, 4> qr, qz;
-  for (int j = 0; j < mesh.nz; ++j)
+  for (int j = j0; j < j1; ++j)
     for (int i = 0; i < mesh.nr; ++i) {
       const int c = mesh.cell(i, j);
       gather_quad(mesh.nr, i, j, r, z, qr, qz);
@@ -98,11 +98,12 @@ void pressure_forces(const RzMesh& mesh, const double* r, const double* z, const
     }
 }
 
-void edge_viscosity(const RzMesh& mesh, const ViscosityInput& in, double* fq, double* q_cell) {
+void edge_viscosity(const RzMesh& mesh, int j0, int j1, const ViscosityInput& in, double* fq,
+                    double* q_cell) {
   const Control2d& ctl = *in.control;
   const bool axisymmetric = mesh.geometry == Geometry::kAxisymmetric;
   std::array<double, 4> qr, qz;
-  for (int j = 0; j < mesh.nz; ++j)
+  for (int j = j0; j < j1; ++j)
     for (int i = 0; i < mesh.nr; ++i) {
       const int c = mesh.cell(i, j);
       double* f = fq + 8L * c;

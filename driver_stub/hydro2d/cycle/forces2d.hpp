@@ -21,9 +21,9 @@
 namespace ver::hydro2d {
 
 /// fp[8 c + 2 k] = p_c dV_c/dr_k and fp[8 c + 2 k + 1] = p_c dV_c/dz_k at positions (r, z);
-/// v[c] the cells' volumes there.
-void pressure_forces(const RzMesh& mesh, const double* r, const double* z, const double* p_cell,
-                     double* fp, double* v);
+/// v[c] the cells' volumes there; rows [j0, j1).
+void pressure_forces(const RzMesh& mesh, int j0, int j1, const double* r, const double* z,
+                     const double* p_cell, double* fp, double* v);
 
 /// The velocities and positions the viscosity reads, and its coefficients.
 struct ViscosityInput {
@@ -33,7 +33,9 @@ struct ViscosityInput {
   const Control2d* control;
 };
 
-/// fq as fp for the edge viscosity; q_cell[c] the largest edge q of the cell, dyn/cm2.
-void edge_viscosity(const RzMesh& mesh, const ViscosityInput& in, double* fq, double* q_cell);
+/// fq as fp for the edge viscosity; q_cell[c] the largest edge q of the cell, dyn/cm2; rows
+/// [j0, j1).
+void edge_viscosity(const RzMesh& mesh, int j0, int j1, const ViscosityInput& in, double* fq,
+                    double* q_cell);
 
 }  // namespace ver::hydro2d

@@ -4,9 +4,11 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "driver_stub/hydro/cycle/block_pool.hpp"
 #include "driver_stub/hydro/cycle/runs.hpp"
 #include "driver_stub/hydro2d/cycle/setup2d.hpp"
 #include "driver_stub/hydro2d/cycle/state2d.hpp"
@@ -38,6 +40,8 @@ struct Work2d {
   std::vector<double> p_ext;   // the boundary cells' initial pressure: r-low and r-high sides
                                // (nz each, by row), then z-low and z-high (nr each, by column)
   std::vector<MaterialWork2d> mats;
+  std::vector<Failure2d> chunk_failures;  // one per chunk of rows (rows2d.hpp)
+  std::vector<double> chunk_removed;      // energy_removed's part of each chunk
 };
 
 struct Host2d {
@@ -45,6 +49,7 @@ struct Host2d {
   State2d state;
   State2d snapshot;  // the start of the cycle, for a repeated step
   Work2d work;
+  std::unique_ptr<hydro::BlockPool> pool;  // threads over blocks of rows (none: one thread)
   int nmat() const { return static_cast<int>(setup.materials.size()); }
   Boundary2d side(Side s) const { return setup.sides[static_cast<int>(s)]; }
 };
@@ -54,5 +59,9 @@ struct Host2d {
 /// the bad value (a mesh error, an axis side off r = 0, a region without material, no
 /// material in a cell: the 2D host has no void yet).
 Host2d make_host2d(const Setup2d& setup);
+
+/// Runs the cycle's loops on `threads` threads from now on (1: the caller only); the results
+/// do not depend on it.
+void use_threads2d(Host2d& h, int threads);
 
 }  // namespace ver::hydro2d

@@ -3,12 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "driver_stub/hydro/cycle/volume_share.hpp"
 #include "driver_stub/hydro2d/cycle/boundary2d.hpp"
 #include "driver_stub/hydro2d/cycle/energy2d.hpp"
 #include "driver_stub/hydro2d/cycle/forces2d.hpp"
 #include "driver_stub/hydro2d/cycle/node_mass2d.hpp"
+#include "driver_stub/hydro2d/cycle/rows2d.hpp"
 #include "driver_stub/hydro2d/cycle/runs2d.hpp"
 #include "driver_stub/hydro2d/cycle/thermo2d.hpp"
 #include "driver_stub/hydro2d/mesh/volume_gradient.hpp"
@@ -29,22 +31,27 @@ Failure2d check_volumes(const std::vector<double>& v, const char* when) {
   return {};
 }
 
-void cell_volumes(const RzMesh& mesh, const State2d& s, std::vector<double>& v) {
-  std::array<double, 4> qr, qz;
-  for (int j = 0; j < mesh.nz; ++j)
-    for (int i = 0; i < mesh.nr; ++i) {
-      gather_quad(mesh.nr, i, j, s.r.data(), s.z.data(), qr, qz);
-      v[mesh.cell(i, j)] = quad_gradient(mesh.geometry, qr, qz).volume;
-    }
+void cell_volumes(const Host2d& h, std::vector<double>& v) {
+  const RzMesh& mesh = h.state.mesh;
+  const State2d& s = h.state;
+  for_row_chunks(h, mesh.nz, [&](int, int j0, int j1) {
+    std::array<double, 4> qr, qz;
+    for (int j = j0; j < j1; ++j)
+      for (int i = 0; i < mesh.nr; ++i) {
+        gather_quad(mesh.nr, i, j, s.r.data(), s.z.data(), qr, qz);
+        v[mesh.cell(i, j)] = quad_gradient(mesh.geometry, qr, qz).volume;
+      }
+  });
 }
 
-/// Step 1: the materials at n + 1/2 and the cells' pressure, density and sound speed there.
-Failure2d predict(Host2d& h) {
+/// Step 1 for the cells [c0, c1): each material's share of the cell at n + 1/2, its density
+/// and its predicted energy.
+Failure2d share_half(Host2d& h, int c0, int c1) {
   State2d& s = h.state;
   Work2d& w = h.work;
-  const int nm = h.nmat(), nc = s.mesh.cells();
+  const int nm = h.nmat();
   double vm[hydro::kMaxMaterials], pm[hydro::kMaxMaterials], km[hydro::kMaxMaterials];
-  for (int c = 0; c < nc; ++c) {
+  for (int c = c0; c < c1; ++c) {
     for (int k = 0; k < nm; ++k) {
       const hydro::MaterialField& f = s.mats[k];
       vm[k] = f.vol[c];
@@ -69,15 +76,23 @@ Failure2d predict(Host2d& h) {
       mw.e_half[c] = f.e[c] - f.p[c] * (vm[k] - f.vol[c]) / f.mass[c];
     }
   }
+  return {};
+}
+
+/// Step 1 for the cells [c0, c1): the EOS at n + 1/2 and the cells' pressure, density and
+/// sound speed there.
+Failure2d eos_half(Host2d& h, int c0, int c1) {
+  State2d& s = h.state;
+  Work2d& w = h.work;
+  const int nm = h.nmat();
   for (int k = 0; k < nm; ++k) {
     MaterialWork2d& mw = w.mats[k];
-    find_row_runs(s.mats[k].vol, s.mesh.nr, mw.runs);
     const Eos2dOut out{mw.p_half.data(), mw.T_half.data(), mw.cs_half.data(), mw.dpde.data()};
-    if (Failure2d fail = eos_runs(h, k, mw.runs, mw.rho_half.data(), mw.e_half.data(), out);
+    if (Failure2d fail = eos_runs(h, k, mw.runs, c0, c1, mw.rho_half.data(), mw.e_half.data(), out);
         fail.failed)
       return fail;
   }
-  for (int c = 0; c < nc; ++c) {
+  for (int c = c0; c < c1; ++c) {
     double pv = 0.0, mass = 0.0, c2 = 0.0;
     for (int k = 0; k < nm; ++k) {
       const MaterialWork2d& mw = w.mats[k];
@@ -93,23 +108,43 @@ Failure2d predict(Host2d& h) {
   return {};
 }
 
-/// Step 2: the nodes' forces, the sum of the cells' corner forces.
+/// Step 1: the materials at n + 1/2 and the cells' pressure, density and sound speed there.
+Failure2d predict(Host2d& h) {
+  const int nr = h.state.mesh.nr, nz = h.state.mesh.nz;
+  for_row_chunks(h, nz, [&](int chunk, int j0, int j1) {
+    h.work.chunk_failures[chunk] = share_half(h, j0 * nr, j1 * nr);
+  });
+  if (Failure2d f = first_failure(h.work.chunk_failures); f.failed) return f;
+  for (int k = 0; k < h.nmat(); ++k) find_row_runs(h.state.mats[k].vol, nr, h.work.mats[k].runs);
+  for_row_chunks(h, nz, [&](int chunk, int j0, int j1) {
+    h.work.chunk_failures[chunk] = eos_half(h, j0 * nr, j1 * nr);
+  });
+  return first_failure(h.work.chunk_failures);
+}
+
+/// Step 2: the nodes' forces, gathered from the corner forces of their (up to four) cells in a
+/// fixed order.
 void node_forces(Host2d& h) {
   const RzMesh& m = h.state.mesh;
   Work2d& w = h.work;
-  std::fill(w.fr.begin(), w.fr.end(), 0.0);
-  std::fill(w.fz.begin(), w.fz.end(), 0.0);
-  for (int j = 0; j < m.nz; ++j)
-    for (int i = 0; i < m.nr; ++i) {
-      const int c = m.cell(i, j);
-      const std::array<int, 4> nodes = quad_nodes(m.nr, i, j);
-      const double* fp = w.fp.data() + 8L * c;
-      const double* fq = w.fq.data() + 8L * c;
-      for (int k = 0; k < 4; ++k) {
-        w.fr[nodes[k]] += fp[2 * k] + fq[2 * k];
-        w.fz[nodes[k]] += fp[2 * k + 1] + fq[2 * k + 1];
+  for_row_chunks(h, m.nz + 1, [&](int, int j0, int j1) {
+    // the cells (i - 1, j - 1), (i, j - 1), (i - 1, j), (i, j) and the node's corner in each
+    static constexpr int kDi[4] = {-1, 0, -1, 0}, kDj[4] = {-1, -1, 0, 0};
+    static constexpr int kCorner[4] = {2, 3, 1, 0};
+    for (int j = j0; j < j1; ++j)
+      for (int i = 0; i <= m.nr; ++i) {
+        double fr = 0.0, fz = 0.0;
+        for (int q = 0; q < 4; ++q) {
+          const int ci = i + kDi[q], cj = j + kDj[q];
+          if (ci < 0 || ci >= m.nr || cj < 0 || cj >= m.nz) continue;
+          const long base = 8L * m.cell(ci, cj) + 2 * kCorner[q];
+          fr += w.fp[base] + w.fq[base];
+          fz += w.fp[base + 1] + w.fq[base + 1];
+        }
+        w.fr[m.node(i, j)] = fr;
+        w.fz[m.node(i, j)] = fz;
       }
-    }
+  });
 }
 
 }  // namespace
@@ -123,18 +158,21 @@ Failure2d lagrange_step(Host2d& h, double dt) {
   w.z0 = s.z;
   w.ur0 = s.ur;
   w.uz0 = s.uz;
-  cell_volumes(mesh, s, w.v0);
+  cell_volumes(h, w.v0);
   for (int n = 0; n < nn; ++n) {
     s.r[n] = w.r0[n] + 0.5 * dt * w.ur0[n];
     s.z[n] = w.z0[n] + 0.5 * dt * w.uz0[n];
   }
-  cell_volumes(mesh, s, w.v_half);
+  cell_volumes(h, w.v_half);
   if (Failure2d f = check_volumes(w.v_half, "at the half step"); f.failed) return f;
   if (Failure2d f = predict(h); f.failed) return f;
-  pressure_forces(mesh, s.r.data(), s.z.data(), w.p_cell.data(), w.fp.data(), w.v_half.data());
   const ViscosityInput visc{s.r.data(),        s.z.data(),      w.ur0.data(),   w.uz0.data(),
                             w.rho_cell.data(), w.c_cell.data(), &h.setup.sides, &h.setup.control};
-  edge_viscosity(mesh, visc, w.fq.data(), s.q.data());
+  for_row_chunks(h, mesh.nz, [&](int, int j0, int j1) {
+    pressure_forces(mesh, j0, j1, s.r.data(), s.z.data(), w.p_cell.data(), w.fp.data(),
+                    w.v_half.data());
+    edge_viscosity(mesh, j0, j1, visc, w.fq.data(), s.q.data());
+  });
   node_forces(h);
   node_masses(s, w.node_mass);
   s.balance.boundary_work += update_velocities(h, dt);
@@ -142,7 +180,7 @@ Failure2d lagrange_step(Host2d& h, double dt) {
     s.r[n] = w.r0[n] + dt * 0.5 * (w.ur0[n] + s.ur[n]);
     s.z[n] = w.z0[n] + dt * 0.5 * (w.uz0[n] + s.uz[n]);
   }
-  cell_volumes(mesh, s, w.v1);
+  cell_volumes(h, w.v1);
   if (Failure2d f = check_volumes(w.v1, "after the move"); f.failed) return f;
   return update_materials(h, dt);
 }

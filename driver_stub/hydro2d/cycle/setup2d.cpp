@@ -6,6 +6,7 @@
 #include "driver_stub/hydro2d/cycle/balance2d.hpp"
 #include "driver_stub/hydro2d/cycle/boundary2d.hpp"
 #include "driver_stub/hydro2d/cycle/host2d.hpp"
+#include "driver_stub/hydro2d/cycle/rows2d.hpp"
 #include "driver_stub/hydro2d/cycle/thermo2d.hpp"
 
 namespace ver::hydro2d {
@@ -50,6 +51,8 @@ void resize_work(Host2d& h) {
   w.fp.assign(8 * nc, 0.0);
   w.fq.assign(8 * nc, 0.0);
   w.p_ext.assign(2 * static_cast<std::size_t>(h.state.mesh.nr + h.state.mesh.nz), 0.0);
+  w.chunk_failures.assign(static_cast<std::size_t>(row_chunks(h.state.mesh.nz + 1)), Failure2d{});
+  w.chunk_removed.assign(w.chunk_failures.size(), 0.0);
   w.mats.resize(h.setup.materials.size());
   for (MaterialWork2d& m : w.mats) {
     for (auto* a : {&m.vol_half, &m.rho_half, &m.e_half, &m.p_half, &m.T_half, &m.cs_half, &m.dpde})
@@ -153,6 +156,12 @@ Host2d make_host2d(const Setup2d& setup) {
   s.initial_energy = t.total();
   h.snapshot = s;
   return h;
+}
+
+void use_threads2d(Host2d& h, int threads) {
+  if (threads < 1 || threads > 64)
+    throw std::invalid_argument(fmt::format("threads: {} (1 .. 64)", threads));
+  h.pool = threads > 1 ? std::make_unique<hydro::BlockPool>(threads) : nullptr;
 }
 
 }  // namespace ver::hydro2d
