@@ -84,7 +84,7 @@ Result noh_spherical(int n, bool limiter) {
   const double t = 0.6;
   Result res;
   try {
-    ver::hydro2d::advance2d(h, t, 20000);
+    ver::hydro2d::advance2d(h, t, 4000);
   } catch (const ver::hydro2d::CycleError2d& e) {
     fmt::print("spherical Noh {} x {}: {}\n", n, n, e.what());
     res.l1 = NAN;

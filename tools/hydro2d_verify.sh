@@ -7,4 +7,8 @@ set -eu
 build="${1:-build/release}"
 exe="$build/tests/test_hydro2d_exact"
 [ -x "$exe" ] || { echo "hydro2d_verify: $exe not built (cmake --build --preset release --target test_hydro2d_exact)" >&2; exit 2; }
-"$exe" --gtest_filter='Hydro2dExact.*' --gtest_also_run_disabled_tests | grep -v '^\['
+log="${TMPDIR:-/tmp}/hydro2d_verify.log"
+status=0
+"$exe" --gtest_filter='Hydro2dExact.*' --gtest_also_run_disabled_tests > "$log" || status=$?
+grep -v '^\[' "$log"
+exit "$status"
