@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "driver_stub/hydro2d/output/timing2d.hpp"
 #include "driver_stub/hydro2d/output/vtk_writer.hpp"
 #include "tests/test_hydro2d_support.hpp"
 #include "tests/test_hydro_support.hpp"
@@ -92,6 +93,27 @@ TEST(Hydro2dVtk, AnUnwritableFileIsNamed) {
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/run.vtr"), std::string::npos);
+  }
+}
+
+TEST(Hydro2dVtk, TimingJsonCountsTheCyclesParts) {
+  auto h = ver::hydro2d::make_host2d(t2::gas_setup(Geometry::kPlanar, 6, 4, 1.0, 1.0, 1.4, 1.0));
+  h.state.ur[h.state.mesh.node(3, 2)] = 0.5;  // something to move
+  ver::hydro2d::advance2d(h, 0.05);
+  const auto dir = ver::test::fresh_dir("hydro2d_timing_", "run");
+  std::filesystem::create_directories(dir);
+  ver::hydro2d::write_timing2d(dir / "timing.json", h, 0.25);
+  std::ifstream in(dir / "timing.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["threads"], 1);
+  EXPECT_EQ(j["cells"], 24);
+  EXPECT_EQ(j["cycles"], h.state.cycle);
+  EXPECT_DOUBLE_EQ(j["cell_updates_per_second"].get<double>(),
+                   24.0 * static_cast<double>(h.state.cycle) / 0.25);
+  for (const char* part : {"timestep", "lagrange", "thermo"}) {
+    EXPECT_EQ(j["parts"][part]["calls"], h.state.cycle) << part;  // no step was repeated
+    EXPECT_EQ(j["parts"][part]["cells"], 24 * h.state.cycle) << part;
+    EXPECT_GE(j["parts"][part]["wall_seconds"].get<double>(), 0.0) << part;
   }
 }
 

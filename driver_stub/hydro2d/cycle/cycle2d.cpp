@@ -39,8 +39,15 @@ Failure2d check_state(const Host2d& h) {
 }
 
 Failure2d attempt(Host2d& h, double dt) {
-  if (Failure2d f = lagrange_step(h, dt); f.failed) return f;
-  if (Failure2d f = finish_thermo2d(h); f.failed) return f;
+  const long cells = h.state.mesh.cells();
+  {
+    const hydro::ScopedClock clock(h.clocks.lagrange, cells);
+    if (Failure2d f = lagrange_step(h, dt); f.failed) return f;
+  }
+  {
+    const hydro::ScopedClock clock(h.clocks.thermo, cells);
+    if (Failure2d f = finish_thermo2d(h); f.failed) return f;
+  }
   return check_state(h);
 }
 
@@ -48,7 +55,10 @@ Failure2d attempt(Host2d& h, double dt) {
 
 CycleReport2d run_cycle2d(Host2d& h, double t_target) {
   CycleReport2d report;
-  report.step = choose_dt2d(h, t_target);
+  {
+    const hydro::ScopedClock clock(h.clocks.timestep, h.state.mesh.cells());
+    report.step = choose_dt2d(h, t_target);
+  }
   h.snapshot = h.state;
   double dt = report.step.dt;
   Failure2d fail;

@@ -10,6 +10,7 @@
 
 #include "driver_stub/hydro/cycle/block_pool.hpp"
 #include "driver_stub/hydro/cycle/runs.hpp"
+#include "driver_stub/hydro/cycle/timing.hpp"
 #include "driver_stub/hydro2d/cycle/setup2d.hpp"
 #include "driver_stub/hydro2d/cycle/state2d.hpp"
 
@@ -44,12 +45,18 @@ struct Work2d {
   std::vector<double> chunk_removed;      // energy_removed's part of each chunk
 };
 
+/// Wall and CPU time of the cycle's parts, whole-mesh calls (timing.json, never a test).
+struct Clocks2d {
+  hydro::WallClock timestep, lagrange, thermo;
+};
+
 struct Host2d {
   Setup2d setup;
   State2d state;
   State2d snapshot;  // the start of the cycle, for a repeated step
   Work2d work;
   std::unique_ptr<hydro::BlockPool> pool;  // threads over blocks of rows (none: one thread)
+  Clocks2d clocks;
   int nmat() const { return static_cast<int>(setup.materials.size()); }
   Boundary2d side(Side s) const { return setup.sides[static_cast<int>(s)]; }
 };
