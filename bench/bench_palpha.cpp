@@ -33,16 +33,13 @@ constexpr int kCells = 100000;
 
 const PAlphaMaterial& sand() {
   static const PAlphaMaterial m = [] {
-    EosEntry e;
-    e.kind = EosKind::kPAlpha;
-    e.name = "sand";
-    e.palpha.pe = 1e7;
-    e.palpha.ps = 1.25e10;
-    e.palpha.n = 2.0;
-    e.palpha.ce = 2e5;
-    EpEntry ep;
-    ep.kind = EpKind::kVonMises;
-    return make_p_alpha("bench", e, &ep, VER_DATA_DIR "/VP_data");
+    PAlphaParams k;
+    k.pe = 1e7;
+    k.ps = 1.25e10;
+    k.n = 2.0;
+    k.ce = 2e5;
+    const VonMisesParams vm;
+    return make_p_alpha("bench", 0, "sand", k, &vm, VER_DATA_DIR "/VP_data");
   }();
   return m;
 }

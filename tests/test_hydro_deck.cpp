@@ -2,10 +2,12 @@
 // name the file, the line and the keyword.
 #include <gtest/gtest.h>
 
+#include <set>
 #include <string>
 
 #include "driver_stub/hydro/input/deck_error.hpp"
 #include "driver_stub/hydro/input/deck_parser.hpp"
+#include "driver_stub/hydro/input/deck_resolved.hpp"
 
 namespace {
 
@@ -66,16 +68,19 @@ TEST(HydroDeck, ReportFragmentAndEveryBlock) {
   EXPECT_EQ(d.control.progress, 50);
   EXPECT_EQ(d.mesh.cells, 120);
   ASSERT_EQ(d.eos.size(), 2u);
-  EXPECT_EQ(d.eos[1].kind, ver::hydro::EosKind::kVer);
-  EXPECT_DOUBLE_EQ(d.eos[1].ve.r0, 0.4);
-  EXPECT_DOUBLE_EQ(d.eos[1].ve.t0, 0.00121107266);
-  EXPECT_DOUBLE_EQ(d.eos[1].ve.cv, 2.65);
+  EXPECT_EQ(d.eos[1].model, "ve");
+  EXPECT_EQ(d.eos[1].given, (std::set<std::string>{"r0", "t0", "cv"}));
   ASSERT_EQ(d.ep.size(), 2u);
-  EXPECT_EQ(d.ep[1].kind, ver::hydro::EpKind::kVer);
+  EXPECT_EQ(d.ep[1].model, "VER");
+  EXPECT_EQ(d.ep[1].kind, d.eos[1].kind);
   EXPECT_EQ(d.ep[1].name, "SAND");
-  ASSERT_EQ(d.ep[1].overrides.size(), 1u);
-  EXPECT_EQ(d.ep[1].overrides[0].first, "RHO");
-  EXPECT_DOUBLE_EQ(d.ep[1].overrides[0].second, 0.4);
+  // the kind's own keys, as the resolved deck writes them back
+  const std::string resolved = ver::hydro::resolved_deck(d, "");
+  EXPECT_NE(resolved.find("mat2 ve pmma R0 = 0.4 T0 = 0.00121107266 CV = 2.65\n"),
+            std::string::npos)
+      << resolved;
+  EXPECT_NE(resolved.find("matep 2 VER SAND RHO = 0.4  $ the other constants"), std::string::npos)
+      << resolved;
   EXPECT_EQ(d.vpdata, "../VP_data");
   ASSERT_EQ(d.inserts.size(), 2u);
   EXPECT_DOUBLE_EQ(d.inserts[0].x_hi, 2.5);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "driver_stub/hydro/cycle/diagnostics.hpp"
+#include "driver_stub/hydro/materials/ver_material.hpp"
 #include "tests/test_hydro_support.hpp"
 
 namespace {
@@ -74,7 +75,7 @@ Extremes check_state(const ver::hydro::Hydro& h, double s0) {
   for (int k = 0; k < h.nmat(); ++k) {
     const auto& f = s.mats[k];
     const auto& m = h.materials[k];
-    const bool ver_material = m.eos == ver::hydro::EosKind::kVer;
+    const bool ver_material = ver::hydro::ver_model_of(*m.model) != nullptr;
     const int tet = column(m, "TET"), ent = column(m, "ENT");
     if (ver_material) {
       EXPECT_GE(tet, 0);
@@ -110,7 +111,7 @@ Extremes check_state(const ver::hydro::Hydro& h, double s0) {
 double initial_entropy(const ver::hydro::Hydro& h) {
   for (int k = 0; k < h.nmat(); ++k) {
     const auto& m = h.materials[k];
-    if (m.eos != ver::hydro::EosKind::kVer) continue;
+    if (ver::hydro::ver_model_of(*m.model) == nullptr) continue;
     const int ent = column(m, "ENT");
     const auto& f = h.state.mats[k];
     double lo = INFINITY, hi = -INFINITY;
@@ -131,7 +132,7 @@ std::vector<double> sand_entropy(const ver::hydro::Hydro& h) {
   std::vector<double> out(static_cast<std::size_t>(h.state.cells), NAN);
   for (int k = 0; k < h.nmat(); ++k) {
     const auto& m = h.materials[k];
-    if (m.eos != ver::hydro::EosKind::kVer) continue;
+    if (ver::hydro::ver_model_of(*m.model) == nullptr) continue;
     const int ent = column(m, "ENT");
     const auto& f = h.state.mats[k];
     for (int j = 0; j < h.state.cells; ++j)

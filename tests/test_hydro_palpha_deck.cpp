@@ -8,6 +8,7 @@
 #include <string>
 
 #include "driver_stub/hydro/input/deck_error.hpp"
+#include "driver_stub/hydro/materials/p_alpha_material.hpp"
 #include "test_hydro_support.hpp"
 
 namespace {
@@ -47,10 +48,10 @@ TEST(HydroPAlphaDeck, AGoodDeckBuildsTheMaterial) {
   ASSERT_EQ(h.materials.size(), 2u);
   const auto& m = h.materials[0];
   EXPECT_EQ(m.name, "sand");
-  EXPECT_EQ(m.eos, ver::hydro::EosKind::kPAlpha);
-  EXPECT_EQ(m.strength, ver::hydro::StrengthKind::kVonMises);
-  EXPECT_DOUBLE_EQ(m.palpha.model.alpha0(), 2.65 / 0.4);  // R0 from the row's RHO
-  EXPECT_DOUBLE_EQ(m.palpha.strength.y0(), 1e8);
+  const ver::hydro::PAlphaMaterial* pa = ver::hydro::p_alpha_of(*m.model);
+  ASSERT_NE(pa, nullptr);
+  EXPECT_DOUBLE_EQ(pa->model.alpha0(), 2.65 / 0.4);  // R0 from the row's RHO
+  EXPECT_DOUBLE_EQ(pa->strength.y0(), 1e8);
   ASSERT_EQ(m.nxv(), 1);
   EXPECT_EQ(m.vars[0].key, "PHIS");
   const auto& f = h.state.mats[0];
@@ -68,8 +69,9 @@ TEST(HydroPAlphaDeck, TheShippedSeriesDecksBuild) {
     text << in.rdbuf();
     const ver::hydro::Hydro h = ver::test::make(text.str(), path);
     ASSERT_EQ(h.materials.size(), 2u) << path;
-    EXPECT_EQ(h.materials[1].eos, ver::hydro::EosKind::kPAlpha) << path;
-    EXPECT_EQ(h.materials[1].strength, ver::hydro::StrengthKind::kVonMises) << path;
+    const ver::hydro::PAlphaMaterial* pa = ver::hydro::p_alpha_of(*h.materials[1].model);
+    ASSERT_NE(pa, nullptr) << path;
+    EXPECT_GT(pa->strength.g0(), 0.0) << path;  // the VM line
     EXPECT_EQ(h.deck.control.mode, ver::hydro::Mode::kEulerian) << path;
   }
 }

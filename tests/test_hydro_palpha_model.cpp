@@ -21,18 +21,13 @@ const std::string kVpFile = VER_DATA_DIR "/VP_data";
 constexpr double kGPa = 1e10;
 
 PAlphaMaterial sand(double pe = 1e7, double ps = 1.25e10, double n = 2.0, double ce = 2e5) {
-  EosEntry e;
-  e.id = 2;
-  e.line = 7;
-  e.kind = EosKind::kPAlpha;
-  e.name = "sand";
-  e.palpha.pe = pe;
-  e.palpha.ps = ps;
-  e.palpha.n = n;
-  e.palpha.ce = ce;
-  EpEntry ep;
-  ep.kind = EpKind::kVonMises;
-  return make_p_alpha("test.in", e, &ep, kVpFile);
+  PAlphaParams k;
+  k.pe = pe;
+  k.ps = ps;
+  k.n = n;
+  k.ce = ce;
+  const VonMisesParams vm;
+  return make_p_alpha("test.in", 7, "sand", k, &vm, kVpFile);
 }
 
 TEST(HydroPAlphaModel, BracketedNewtonToleranceCapAndSafeguard) {

@@ -13,6 +13,7 @@
 
 #include "driver_stub/hydro/cycle/diagnostics.hpp"
 #include "driver_stub/hydro/materials/p_alpha_hugoniot.hpp"
+#include "driver_stub/hydro/materials/p_alpha_material.hpp"
 #include "driver_stub/hydro/output/restart.hpp"
 #include "test_hydro_support.hpp"
 
@@ -74,7 +75,7 @@ class HydroPAlphaHugoniot : public ::testing::TestWithParam<double> {};
 TEST_P(HydroPAlphaHugoniot, RunsMatchTheDirectConstructionWithinTwoPercent) {
   const double u = GetParam();
   Hydro probe = ver::test::make(impact_deck(u, 1e-6, 100));
-  const PAlpha& pa = probe.materials[0].palpha.model;
+  const PAlpha& pa = p_alpha_of(*probe.materials[0].model)->model;
   const PAlphaHugoniotPoint direct = p_alpha_hugoniot_at_velocity(pa, 0.0, u);
   ASSERT_TRUE(direct.ok);
   const double t = 0.6 / direct.us;  // the shock has crossed 60 % of the sand's mass
@@ -165,7 +166,7 @@ TEST(HydroPAlphaRuns, RestartIsBitForBitWithTheDistension) {
 TEST(HydroPAlphaRuns, ReleaseFromTheFreeSurfaceIsElastic) {
   const double u = 0.5e5;
   Hydro probe = ver::test::make(impact_deck(u, 1e-6, 100));
-  const PAlpha& pa = probe.materials[0].palpha.model;
+  const PAlpha& pa = p_alpha_of(*probe.materials[0].model)->model;
   const PAlphaHugoniotPoint direct = p_alpha_hugoniot_at_velocity(pa, 0.0, u);
   ASSERT_TRUE(direct.ok);
   // the shock reaches the free end at 1 / Us; the release then runs back into the layer

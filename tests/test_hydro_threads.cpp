@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "driver_stub/hydro/cycle/block_pool.hpp"
+#include "driver_stub/hydro/materials/ver_material.hpp"
 #include "driver_stub/hydro/output/run.hpp"
 #include "tests/test_hydro_support.hpp"
 
@@ -55,7 +56,7 @@ class Threads : public ::testing::TestWithParam<const char*> {};
 TEST_P(Threads, TwoThreadsGiveTheOneThreadRunBitForBit) {
   const Finished one = run(GetParam(), 1);
   const Finished two = run(GetParam(), 2);
-  EXPECT_EQ(two.h.materials[1].ver.threads(), 2);
+  EXPECT_EQ(two.h.materials[1].model->threads(), 2);
   const auto& a = one.h.state;
   const auto& b = two.h.state;
   ASSERT_EQ(a.cycle, b.cycle);
@@ -84,8 +85,8 @@ TEST_P(Threads, TwoThreadsGiveTheOneThreadRunBitForBit) {
   const std::string timing = slurp(two.dir / "timing.json");
   EXPECT_NE(timing.find("\"threads\": 2"), std::string::npos) << timing;
   EXPECT_NE(timing.find("\"VERDRV\""), std::string::npos);
-  EXPECT_EQ(one.h.materials[1].ver.clocks().verdrv.cells,
-            two.h.materials[1].ver.clocks().verdrv.cells);
+  EXPECT_EQ(one.h.materials[1].model->hook_clocks()->verdrv.cells,
+            two.h.materials[1].model->hook_clocks()->verdrv.cells);
   EXPECT_GT(two.h.clocks.strength[0].cells, 0);  // copper's Steinberg-Guinan calls are timed
 }
 
@@ -125,7 +126,8 @@ TEST(ThreadsPool, FirstFailingBlockReportsTheSameOnOneAndTwoThreads) {
     std::vector<int> ist(n), nit(n);
     const ver::hydro::EosArrays o{p.data(),    T.data(),    cs.data(), dpdr.data(), dpdt.data(),
                                   dedr.data(), dedt.data(), S.data(),  ist.data(),  nit.data()};
-    return h.materials[k].ver.eos_energy(n, nblk, xv.data(), rho.data(), e.data(), o);
+    return ver::hydro::ver_model_of(*h.materials[k].model)
+        ->eos_energy(n, nblk, xv.data(), rho.data(), e.data(), o);
   };
   const ver::hydro::HookResult one = call(1);
   const ver::hydro::HookResult two = call(2);

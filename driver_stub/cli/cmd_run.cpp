@@ -13,6 +13,7 @@
 #include "driver_stub/cli/commands.hpp"
 #include "driver_stub/hydro/input/deck_error.hpp"
 #include "driver_stub/hydro/input/deck_parser.hpp"
+#include "driver_stub/hydro/materials/material_kind.hpp"
 #include "driver_stub/hydro/output/progress.hpp"
 #include "driver_stub/hydro/output/restart.hpp"
 #include "driver_stub/hydro/output/run.hpp"
@@ -61,10 +62,7 @@ struct RunCliOptions {
 /// (relative to the deck's directory), else $VER_VP_DATA, else DECKDIR/../VP_data, else the
 /// tool's default search.
 std::string vp_file(const GlobalOptions& global, const hydro::Deck& deck) {
-  bool needed = false;
-  for (const auto& e : deck.eos)
-    needed = needed || e.kind == hydro::EosKind::kVer || e.kind == hydro::EosKind::kPAlpha;
-  if (!needed) return {};
+  if (!hydro::deck_needs_vp_data(deck)) return {};
   if (!global.vp_data.empty()) return global.vp_data;
   const fs::path dir = fs::path(deck.file).parent_path();
   if (!deck.vpdata.empty()) {

@@ -4,8 +4,6 @@
 
 #include <cmath>
 
-#include "driver_stub/hydro/cycle/thermo.hpp"
-#include "driver_stub/hydro/cycle/units.hpp"
 #include "driver_stub/hydro/input/deck_error.hpp"
 
 namespace ver::hydro {
@@ -20,38 +18,14 @@ void inflow_state(Hydro& h, const Boundary& spec, BoundarySide& side) {
   side.material = k;
   side.rho = st.density;
   side.u_ext = st.velocity;
-  if (m.eos == EosKind::kVer) {
-    // the inflow is a VER state at rest in its reference extra variables: take them from a
-    // cell of the initial state filled with the material, else refuse
-    deck_fail(h.deck.file, spec.line, "inflow",
-              "an inflow of a VER material is not supported (use a host material)");
-  }
-  if (st.energy) {
-    side.e = *st.energy;
-  } else if (m.eos == EosKind::kIdealGas) {
-    side.e = st.pressure ? m.gas.energy_at_pressure(st.density, *st.pressure)
-                         : m.gas.energy_at(st.density, st.temperature.value_or(kRoomTemperature));
-  } else {
-    side.e = m.mg.energy_at(st.density, st.temperature.value_or(m.mg.params().t0));
-    if (st.pressure) {
-      double p = 0.0, T = 0.0, cs = 0.0, dpde = 0.0;
-      const double e0 = 0.0;
-      m.mg.energy_block(1, &st.density, &e0, &p, &T, &cs, &dpde);
-      side.e = (*st.pressure - p) / dpde;
-    }
-  }
-  double dpde = 0.0;
-  const int bad = m.eos == EosKind::kIdealGas
-                      ? m.gas.energy_block(1, &side.rho, &side.e, &side.p, &side.T, &side.cs, &dpde)
-                      : m.mg.energy_block(1, &side.rho, &side.e, &side.p, &side.T, &side.cs, &dpde);
-  if (bad >= 0)
-    deck_fail(h.deck.file, spec.line, "inflow", "the inflow state is outside the material's EOS");
-  double shear = 0.0;
-  if (m.strength == StrengthKind::kSteinbergGuinan) {
-    double s6[6] = {0, 0, 0, 0, 0, 0}, d6[6] = {0, 0, 0, 0, 0, 0}, eps = 0.0;
-    m.sg.update_block(1, 0.0, &side.rho, &side.p, &side.T, d6, s6, &eps, 1, &shear);
-  }
-  side.usm = side.rho * side.cs * side.cs + 4.0 / 3.0 * shear;
+  InflowState in;
+  if (const std::string refused = m.model->inflow(st, in); !refused.empty())
+    deck_fail(h.deck.file, spec.line, "inflow", refused);
+  side.e = in.e;
+  side.p = in.p;
+  side.T = in.T;
+  side.cs = in.cs;
+  side.usm = in.usm;
   side.p_ext = side.p;
   side.z = std::sqrt(side.rho * side.usm);
   side.xv.assign(static_cast<std::size_t>(m.nxv()), 0.0);

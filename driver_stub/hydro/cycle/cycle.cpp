@@ -9,6 +9,7 @@
 #include "driver_stub/hydro/cycle/energy.hpp"
 #include "driver_stub/hydro/cycle/kick.hpp"
 #include "driver_stub/hydro/cycle/lagrange.hpp"
+#include "driver_stub/hydro/cycle/material_calls.hpp"
 #include "driver_stub/hydro/cycle/thermo.hpp"
 #include "driver_stub/hydro/output/tracers.hpp"
 #include "driver_stub/hydro/remap/remap.hpp"
@@ -18,38 +19,30 @@ namespace ver::hydro {
 
 namespace {
 
-/// Non-finite values and, for VER, theta outside (0, 1); updates the theta range.
+/// Non-finite values, then the material's own check (VER: theta in (0, 1), whose range goes
+/// into the counters), run by run.
 CycleFailure check_state(Hydro& h) {
   State& s = h.state;
   for (int k = 0; k < h.nmat(); ++k) {
     const MaterialField& f = s.mats[k];
-    const Material& m = h.materials[k];
-    for (int j = 0; j < s.cells; ++j) {
-      if (!f.present(j)) continue;
-      const bool finite = std::isfinite(f.rho[j]) && std::isfinite(f.e[j]) &&
-                          std::isfinite(f.p[j]) && std::isfinite(f.T[j]) &&
-                          std::isfinite(f.s[6 * j]);
-      if (!finite) {
-        CycleFailure fail;
-        fail.failed = true;
-        fail.cell = j;
-        fail.material = k;
-        fail.reason = "a non-finite value in the state";
-        return fail;
-      }
-      if (m.eos == EosKind::kVer) {
-        const double theta = f.xv[static_cast<std::size_t>(m.nxv()) * j + m.ver.tet_row()];
-        if (!(theta > 0.0 && theta < 1.0)) {
+    const HostMaterial& m = *h.materials[k].model;
+    for (const Run& r : h.scratch[k].runs) {
+      for (int j = r.first; j < r.first + r.count; ++j) {
+        const bool finite = std::isfinite(f.rho[j]) && std::isfinite(f.e[j]) &&
+                            std::isfinite(f.p[j]) && std::isfinite(f.T[j]) &&
+                            std::isfinite(f.s[6 * j]);
+        if (!finite) {
           CycleFailure fail;
           fail.failed = true;
           fail.cell = j;
           fail.material = k;
-          fail.reason = fmt::format("theta = {} outside (0, 1)", theta);
+          fail.reason = "a non-finite value in the state";
           return fail;
         }
-        s.counters.theta_min = std::min(s.counters.theta_min, theta);
-        s.counters.theta_max = std::max(s.counters.theta_max, theta);
       }
+      if (CycleFailure fail = cycle_failure(m.check(span_of(h, k, r), s.counters), k, r.first);
+          fail.failed)
+        return fail;
     }
   }
   return {};

@@ -1,7 +1,7 @@
 #include "driver_stub/hydro/cycle/energy.hpp"
 
+#include "driver_stub/hydro/cycle/material_calls.hpp"
 #include "driver_stub/hydro/cycle/thermo.hpp"
-#include "driver_stub/hydro/materials/p_alpha_energy.hpp"
 
 namespace ver::hydro {
 
@@ -42,8 +42,16 @@ CycleFailure update_energy(Hydro& h) {
         f.rho[j] = w.rho_new[j];
         f.e[j] = w.e_star[j];
       }
-    if (h.materials[k].eos == EosKind::kPAlpha)  // alpha(n+1) at the new (rho, e)
-      if (CycleFailure fail = p_alpha_commit(h, k); fail.failed) return fail;
+    // the material's own step to n+1 at the new (rho, e) (P-alpha: alpha)
+    const HostMaterial& m = *h.materials[k].model;
+    BlockCalls c = calls_of(h, k);
+    for (const Run& r : w.runs) {
+      const int a = r.first;
+      const EosIo io{f.rho.data() + a,    f.e.data() + a,       w.p_star.data() + a,
+                     w.T_star.data() + a, w.cs_star.data() + a, w.dpde.data() + a};
+      if (CycleFailure fail = cycle_failure(m.commit(span_of(h, k, r), io, c), k, a); fail.failed)
+        return fail;
+    }
   }
   return {};
 }

@@ -12,13 +12,14 @@ struct EosOut {
   double *p, *T, *cs, *dpde;
 };
 
-/// The EOS of material k in energy form on cells [first, first + n): rho, e given. A VER
-/// material reads its EOS extra variables (call VERSWP first) and also writes S, ist, nit of
-/// its scratch. Returns the failure, if any (cell index in the mesh numbering).
+/// The EOS of material k in energy form on cells [first, first + n) at the Lagrangian step's
+/// trial state: rho, e given. A VER material reads its EOS extra variables (call swap_runs
+/// first) and also writes S, ist, nit of its scratch. Returns the failure, if any (cell index in
+/// the mesh numbering).
 CycleFailure eos_energy(Hydro& h, int k, int first, int n, const double* rho, const double* e,
                         const EosOut& out);
 
-/// VERSWP on material k's runs (no-op for host materials).
+/// The material's preparation on its runs (VER: VERSWP; no-op for host materials).
 CycleFailure swap_runs(Hydro& h, int k);
 
 /// End of the cycle on the current (Lagrangian or remapped) state: for every material and

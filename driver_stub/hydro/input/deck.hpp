@@ -3,6 +3,7 @@
 #pragma once
 
 #include <limits>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -41,83 +42,31 @@ struct Mesh {
   int line = 0;
 };
 
-enum class EosKind { kMieGruneisen, kIdealGas, kVer, kPAlpha };
+class MaterialKind;  // materials/material_kind.hpp
+struct MaterialKeys;
 
-/// mat<N> mgrun <name> [R0= CS= S1= G0= CV= T0=]
-struct MieGruneisenParams {
-  double rho0 = 8.93;                // g/cm3
-  double c0 = 3.94e5;                // cm/s
-  double s = 1.49;                   // Us-up slope
-  double gamma0 = 2.02;              // Grueneisen (Gamma rho = const)
-  double cv = 3.83e6 * 11604.51812;  // erg/(g eV) (383 J/(kg K))
-  double t0 = 293.0 / 11604.51812;   // eV, reference temperature (e = 0 at rho0, T0)
-};
-
-/// mat<N> ideal <name> [GAMMA= CV=]
-struct IdealGasParams {
-  double gamma = 1.4;
-  double cv = 7.175e6 * 11604.51812;  // erg/(g eV) (air, 717.5 J/(kg K))
-};
-
-/// mat<N> ve <name> R0= T0= CV= (report 5.3: rho0, rho0g, rho0s)
-struct VeParams {
-  double r0 = 0.0, t0 = 0.0, cv = 0.0;
-};
-
-/// mat<N> palpha <ROW> [R0= PE= PS= N= CE=]: Herrmann's P-alpha porosity over the solid EOS of
-/// eq. 11 with the constants of VP_data row ROW (docs/palpha.md). Host units.
-struct PAlphaParams {
-  double r0 = 0.0;  // porous density rho0, g/cm3 (0: the row's RHO)
-  double pe = 0.0;  // elastic limit Pe, dyn/cm2 (required)
-  double ps = 0.0;  // full-compaction pressure Ps, dyn/cm2 (required)
-  double n = 2.0;   // crush-curve exponent
-  double ce = 0.0;  // elastic (bulk) sound speed of the porous material at rho0, cm/s (required)
-};
-
+/// mat<N> MODEL NAME [KEY = VALUE ...]: the keys after NAME are read by the kind of MODEL
+/// (materials/material_kind.hpp), which keeps them in `keys`.
 struct EosEntry {
   int id = 0;
   int line = 0;
-  EosKind kind = EosKind::kMieGruneisen;
-  std::string name;  // the library name of the line ("copper", "air", "pmma")
-  MieGruneisenParams mg;
-  IdealGasParams gas;
-  VeParams ve;
-  PAlphaParams palpha;
+  const MaterialKind* kind = nullptr;
+  std::string model;  // the kind's first MODEL word ("mgrun")
+  std::string name;   // the library name of the line ("copper", "air", "pmma"), lower case
   std::set<std::string> given;  // the KEY = VALUE keys of the line
+  std::shared_ptr<const MaterialKeys> keys;
 };
 
-/// Steinberg-Guinan strength (Steinberg 1996), host units.
-struct SteinbergGuinanParams {
-  double g0 = 4.77e11;  // dyn/cm2 (47.7 GPa)
-  double y0 = 1.2e9;    // dyn/cm2 (0.12 GPa)
-  double ymax = 6.4e9;  // dyn/cm2 (0.64 GPa)
-  double beta = 36.0;
-  double n = 0.45;
-  double a = 2.83e-12;                   // 1/(dyn/cm2) (2.83 1/Mbar)
-  double b = 3.77e-4 * 11604.51812;      // 1/eV (3.77e-4 1/K)
-  double eps_i = 0.0;                    // initial plastic strain
-  double t_melt = 1790.0 / 11604.51812;  // eV
-  double t_ref = 300.0 / 11604.51812;    // eV, the reference of the temperature term
-};
-
-/// matep N VM <name> [G0= Y0=]: von Mises strength of a P-alpha material, the solid's shear
-/// modulus and yield (0: from the row, rho0s b0^2 and Y1C), scaled by 1/alpha in the cell.
-struct VonMisesParams {
-  double g0 = 0.0;   // dyn/cm2
-  double y0 = -1.0;  // dyn/cm2 (< 0: the row's Y1C)
-};
-
-enum class EpKind { kSteinbergGuinan, kVer, kVonMises };
-
+/// matep N MODEL NAME [KEY = VALUE ...]: the strength of material N, read by the kind that
+/// owns MODEL.
 struct EpEntry {
   int id = 0;
   int line = 0;
-  EpKind kind = EpKind::kSteinbergGuinan;
-  std::string name;  // VER: the VP_data row; SG: the table name ("copper")
-  SteinbergGuinanParams sg;
-  VonMisesParams vm;
-  std::vector<std::pair<std::string, double>> overrides;  // VER: UI keys set by the deck
-  std::set<std::string> given;                            // SG, VM: the keys of the line
+  const MaterialKind* kind = nullptr;
+  std::string model;  // the kind's first matep MODEL word ("sg", "VER", "VM")
+  std::string name;   // VER: the VP_data row; SG: the table name ("copper")
+  std::set<std::string> given;
+  std::shared_ptr<const MaterialKeys> keys;
 };
 
 /// The thermodynamic state of an insert or of an inflow: density with exactly one of

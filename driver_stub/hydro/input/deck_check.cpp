@@ -6,6 +6,7 @@
 
 #include "driver_stub/hydro/input/deck_blocks.hpp"
 #include "driver_stub/hydro/input/deck_error.hpp"
+#include "driver_stub/hydro/materials/material_kind.hpp"
 
 namespace ver::hydro {
 
@@ -17,22 +18,13 @@ const EosEntry* find_eos(const Deck& d, int id) {
   return nullptr;
 }
 
-void check_material(const Deck& d, int line, const StateSpec& s, std::string_view what) {
+void check_material(const Deck& d, int line, const StateSpec& s, std::string_view what,
+                    bool inflow) {
   const EosEntry* e = find_eos(d, s.material);
   if (e == nullptr)
     deck_fail(d.file, line, "material",
               fmt::format("{}: material {} has no line in the eos block", what, s.material));
-  if (e->kind == EosKind::kVer && (s.pressure || s.energy))
-    deck_fail(d.file, line, s.pressure ? "pressure" : "energy",
-              fmt::format("{}: a VER material starts from its density and a temperature (the "
-                          "extra variables fix the rest); give temperature or nothing",
-                          what));
-  if (e->kind == EosKind::kPAlpha && e->palpha.r0 > 0.0 &&
-      std::abs(s.density - e->palpha.r0) > 1e-6 * e->palpha.r0)
-    deck_fail(d.file, line, "density",
-              fmt::format("{}: density {} differs from the P-alpha material's R0 = {} (its "
-                          "initial distension is RHOS / R0)",
-                          what, s.density, e->palpha.r0));
+  e->kind->check_state(d, *e, line, s, what, inflow);  // the kind's own rules
 }
 
 /// Does the union of the inserts cover [x0, x1]?
@@ -48,6 +40,14 @@ bool covers(const Deck& d) {
   return reach >= d.mesh.x1;
 }
 
+/// "; the mgrun eos line takes a sg matep line or none" (the kind's strength words).
+std::string ep_rule(const MaterialKind& k) {
+  const auto words = k.ep_models();
+  if (words.empty()) return "; that eos model takes no matep line";
+  return fmt::format("; the {} eos line takes a {} matep line{}", k.eos_models().front(),
+                     words.front(), k.needs_ep() ? "" : " or none");
+}
+
 }  // namespace
 
 void check_deck(Deck& d) {
@@ -58,35 +58,27 @@ void check_deck(Deck& d) {
     if (e == nullptr)
       deck_fail(d.file, ep.line, "matep",
                 fmt::format("material {} has no line in the eos block", ep.id));
-    if ((ep.kind == EpKind::kVer) != (e->kind == EosKind::kVer))
+    if (ep.kind != e->kind)
       deck_fail(d.file, ep.line, "matep",
-                fmt::format("material {}: a VER matep line goes with a 've' eos line (line {}) "
-                            "and the other way round",
-                            ep.id, e->line));
-    if ((ep.kind == EpKind::kVonMises) != (e->kind == EosKind::kPAlpha))
-      deck_fail(d.file, ep.line, "matep",
-                fmt::format("material {}: a palpha eos line (line {}) takes a VM matep line (or "
-                            "none), and VM goes with palpha only",
-                            ep.id, e->line));
+                fmt::format("material {}: a {} matep line goes with a {} eos line, not with its "
+                            "{} eos line (line {}){}",
+                            ep.id, ep.model, ep.kind->eos_models().front(), e->model, e->line,
+                            ep_rule(*e->kind)));
   }
   for (const auto& e : d.eos) {
-    if (e.kind != EosKind::kVer) continue;
-    const bool has_ep = std::any_of(d.ep.begin(), d.ep.end(), [&](const EpEntry& ep) {
-      return ep.id == e.id && ep.kind == EpKind::kVer;
-    });
+    if (!e.kind->needs_ep()) continue;
+    const bool has_ep =
+        std::any_of(d.ep.begin(), d.ep.end(), [&](const EpEntry& ep) { return ep.id == e.id; });
     if (!has_ep)
-      deck_fail(
-          d.file, e.line, "ve",
-          fmt::format("material {} needs its 'matep {} VER NAME' line in epdata", e.id, e.id));
+      deck_fail(d.file, e.line, e.model,
+                fmt::format("material {} needs its 'matep {} {} NAME' line in epdata", e.id, e.id,
+                            e.kind->ep_models().front()));
   }
   for (const auto& ins : d.inserts)
-    check_material(d, ins.line, ins.state, fmt::format("package '{}'", ins.name));
+    check_material(d, ins.line, ins.state, fmt::format("package '{}'", ins.name), false);
   for (const Boundary* b : {&d.left, &d.right})
     if (b->kind == BoundaryKind::kInflow) {
-      check_material(d, b->line, b->inflow, "inflow");
-      if (find_eos(d, b->inflow.material)->kind == EosKind::kPAlpha)
-        deck_fail(d.file, b->line, "inflow",
-                  "an inflow of a P-alpha material is not supported (use a host material)");
+      check_material(d, b->line, b->inflow, "inflow", true);
     }
   if (c.mode == Mode::kLagrangian && !covers(d))
     deck_fail(d.file, 0, "diatom",

@@ -7,42 +7,16 @@
 #include <initializer_list>
 #include <utility>
 
+#include "driver_stub/hydro/input/key_line.hpp"
+#include "driver_stub/hydro/materials/material_kind.hpp"
+
 namespace ver::hydro {
 
 namespace {
 
-/// The shortest text that reads back to the same double (the parser's from_chars).
 std::string num(double v) {
-  return fmt::format("{}", v);
+  return deck_number(v);
 }
-
-/// KEY = VALUE pairs of one line, with the defaulted keys named in a trailing comment.
-class KeyLine {
- public:
-  explicit KeyLine(const std::set<std::string>& given) : given_(given) {}
-  void add(const char* key, double v) { add_text(key, num(v)); }
-  void add_text(const char* key, const std::string& v) {
-    text_ += fmt::format(" {} = {}", key, v);
-    note(key);
-  }
-  /// A key whose default is "not set" (no value the parser takes): a note only.
-  void unset(const char* key, const char* meaning) {
-    defaults_ += fmt::format("{}{} ({})", defaults_.empty() ? "" : ", ", key, meaning);
-  }
-  std::string finish() const {
-    return defaults_.empty() ? text_ : fmt::format("{}  $ default: {}", text_, defaults_);
-  }
-
- private:
-  void note(const char* key) {
-    std::string lower(key);
-    for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    if (given_.count(lower) == 0)
-      defaults_ += fmt::format("{}{}", defaults_.empty() ? "" : ", ", key);
-  }
-  const std::set<std::string>& given_;
-  std::string text_, defaults_;
-};
 
 std::string control_line(const Control& c, const char* key, const std::string& value) {
   return fmt::format("  {} = {}{}\n", key, value, c.given.count(key) ? "" : "  $ default");
@@ -81,78 +55,14 @@ std::string control_block(const Control& c) {
 
 std::string eos_line(const EosEntry& e) {
   KeyLine k(e.given);
-  std::string head;
-  switch (e.kind) {
-    case EosKind::kMieGruneisen:
-      head = fmt::format("mat{} mgrun {}", e.id, e.name);
-      k.add("R0", e.mg.rho0);
-      k.add("CS", e.mg.c0);
-      k.add("S1", e.mg.s);
-      k.add("G0", e.mg.gamma0);
-      k.add("CV", e.mg.cv);
-      k.add("T0", e.mg.t0);
-      break;
-    case EosKind::kIdealGas:
-      head = fmt::format("mat{} ideal {}", e.id, e.name);
-      k.add("GAMMA", e.gas.gamma);
-      k.add("CV", e.gas.cv);
-      break;
-    case EosKind::kVer:
-      head = fmt::format("mat{} ve {}", e.id, e.name);
-      k.add("R0", e.ve.r0);
-      k.add("T0", e.ve.t0);
-      k.add("CV", e.ve.cv);
-      break;
-    case EosKind::kPAlpha:
-      head = fmt::format("mat{} palpha {}", e.id, e.name);
-      if (e.palpha.r0 > 0.0)
-        k.add("R0", e.palpha.r0);
-      else
-        k.unset("R0", "the row's RHO");
-      k.add("PE", e.palpha.pe);
-      k.add("PS", e.palpha.ps);
-      k.add("N", e.palpha.n);
-      k.add("CE", e.palpha.ce);
-      break;
-  }
-  return fmt::format("  {}{}\n", head, k.finish());
+  e.kind->write_eos(e, k);
+  return fmt::format("  mat{} {} {}{}\n", e.id, e.model, e.name, k.finish());
 }
 
 std::string ep_line(const EpEntry& ep) {
   KeyLine k(ep.given);
-  std::string head;
-  switch (ep.kind) {
-    case EpKind::kVer: {
-      head = fmt::format("matep {} VER {}", ep.id, ep.name);
-      std::string text;
-      for (const auto& [key, v] : ep.overrides) text += fmt::format(" {} = {}", key, num(v));
-      return fmt::format("  {}{}  $ the other constants: the VP_data row\n", head, text);
-    }
-    case EpKind::kSteinbergGuinan:
-      head = fmt::format("matep {} sg {}", ep.id, ep.name);
-      k.add("G0", ep.sg.g0);
-      k.add("Y0", ep.sg.y0);
-      k.add("YMAX", ep.sg.ymax);
-      k.add("BETA", ep.sg.beta);
-      k.add("N", ep.sg.n);
-      k.add("A", ep.sg.a);
-      k.add("B", ep.sg.b);
-      k.add("EPSI", ep.sg.eps_i);
-      k.add("TMELT", ep.sg.t_melt);
-      break;
-    case EpKind::kVonMises:
-      head = fmt::format("matep {} VM {}", ep.id, ep.name);
-      if (ep.vm.g0 > 0.0)
-        k.add("G0", ep.vm.g0);
-      else
-        k.unset("G0", "the row's rho0s b0^2");
-      if (ep.vm.y0 >= 0.0)
-        k.add("Y0", ep.vm.y0);
-      else
-        k.unset("Y0", "the row's Y1C");
-      break;
-  }
-  return fmt::format("  {}{}\n", head, k.finish());
+  ep.kind->write_ep(ep, k);
+  return fmt::format("  matep {} {} {}{}\n", ep.id, ep.model, ep.name, k.finish());
 }
 
 std::string state_words(const StateSpec& s) {

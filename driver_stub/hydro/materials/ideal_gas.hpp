@@ -1,9 +1,13 @@
 // Ideal gas p = (gamma - 1) rho e, e = cv T (the host's air), energy form on blocks.
 #pragma once
 
-#include "driver_stub/hydro/input/deck.hpp"
-
 namespace ver::hydro {
+
+/// mat<N> ideal <name> [GAMMA= CV=]
+struct IdealGasParams {
+  double gamma = 1.4;
+  double cv = 7.175e6 * 11604.51812;  // erg/(g eV) (air, 717.5 J/(kg K))
+};
 
 class IdealGas {
  public:

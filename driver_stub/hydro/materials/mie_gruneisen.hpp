@@ -5,9 +5,17 @@
 
 #include <vector>
 
-#include "driver_stub/hydro/input/deck.hpp"
-
 namespace ver::hydro {
+
+/// mat<N> mgrun <name> [R0= CS= S1= G0= CV= T0=]
+struct MieGruneisenParams {
+  double rho0 = 8.93;                // g/cm3
+  double c0 = 3.94e5;                // cm/s
+  double s = 1.49;                   // Us-up slope
+  double gamma0 = 2.02;              // Grueneisen (Gamma rho = const)
+  double cv = 3.83e6 * 11604.51812;  // erg/(g eV) (383 J/(kg K))
+  double t0 = 293.0 / 11604.51812;   // eV, reference temperature (e = 0 at rho0, T0)
+};
 
 class MieGruneisen {
  public:

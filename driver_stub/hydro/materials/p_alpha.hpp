@@ -17,10 +17,19 @@
 
 #include <string>
 
-#include "driver_stub/hydro/input/deck.hpp"
 #include "driver_stub/hydro/materials/p_alpha_solid.hpp"
 
 namespace ver::hydro {
+
+/// mat<N> palpha <ROW> [R0= PE= PS= N= CE=]: Herrmann's P-alpha porosity over the solid EOS of
+/// eq. 11 with the constants of VP_data row ROW (docs/palpha.md). Host units.
+struct PAlphaParams {
+  double r0 = 0.0;  // porous density rho0, g/cm3 (0: the row's RHO)
+  double pe = 0.0;  // elastic limit Pe, dyn/cm2 (required)
+  double ps = 0.0;  // full-compaction pressure Ps, dyn/cm2 (required)
+  double n = 2.0;   // crush-curve exponent
+  double ce = 0.0;  // elastic (bulk) sound speed of the porous material at rho0, cm/s (required)
+};
 
 /// How the elastic trial moves alpha: along the path from (alpha_n, p_n) (the Lagrangian step)
 /// or not at all (the end-of-cycle EOS on the remapped state: only the crush curve applies).

@@ -16,17 +16,18 @@ namespace ver::hydro {
 
 namespace {
 
-SolidRow read_row(std::string_view file, const EosEntry& eos, const std::string& vp_file) {
+SolidRow read_row(std::string_view file, int line, const std::string& name,
+                  const std::string& vp_file) {
   register_host_messages();
   take_host_messages();
   std::array<double, VER_NUI> ui{};
-  std::string row = eos.name;
+  std::string row = name;
   for (char& ch : row) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
   int ierr = 0;
   uinep_(vp_file.data(), row.data(), ui.data(), &ierr, vp_file.size(), row.size());
   if (ierr != VER_OK) {
     const std::string text = joined(take_host_messages(), MessageKind::kFatal);
-    deck_fail(file, eos.line, "palpha",
+    deck_fail(file, line, "palpha",
               fmt::format("the solid's VP_data row '{}' cannot be read from '{}' (UINEP IERR = "
                           "{}){}{}",
                           row, vp_file, ierr, text.empty() ? "" : ": ", text));
@@ -47,28 +48,29 @@ SolidRow read_row(std::string_view file, const EosEntry& eos, const std::string&
        {std::pair{"RHOS", r.rhos}, std::pair{"C0S", r.c0s}, std::pair{"ALF", r.alf},
         std::pair{"GAMS", r.gams}, std::pair{"CVS", r.cvs}})
     if (!(v > 0.0 && std::isfinite(v)))
-      deck_fail(file, eos.line, "palpha",
+      deck_fail(file, line, "palpha",
                 fmt::format("row '{}': {} = {} must be positive for the solid EOS", row, key, v));
   return r;
 }
 
 }  // namespace
 
-PAlphaMaterial make_p_alpha(std::string_view file, const EosEntry& eos, const EpEntry* ep,
+PAlphaMaterial make_p_alpha(std::string_view file, int line, const std::string& name,
+                            const PAlphaParams& params, const VonMisesParams* vm,
                             const std::string& vp_file) {
-  const SolidRow row = read_row(file, eos, vp_file);
-  PAlphaParams k = eos.palpha;
+  const SolidRow row = read_row(file, line, name, vp_file);
+  PAlphaParams k = params;
   if (k.r0 == 0.0) k.r0 = row.rho0;
   PAlphaMaterial m;
   const PAlphaSolid solid(row);
   try {
     m.model = PAlpha(k, solid);
   } catch (const std::invalid_argument& err) {
-    deck_fail(file, eos.line, "palpha", err.what());
+    deck_fail(file, line, "palpha", err.what());
   }
-  if (ep != nullptr) {
-    const double g0 = ep->vm.g0 > 0.0 ? ep->vm.g0 : solid.shear0();
-    const double y0 = ep->vm.y0 >= 0.0 ? ep->vm.y0 : row.y1c * kDynPerGPa;
+  if (vm != nullptr) {
+    const double g0 = vm->g0 > 0.0 ? vm->g0 : solid.shear0();
+    const double y0 = vm->y0 >= 0.0 ? vm->y0 : row.y1c * kDynPerGPa;
     m.strength = PAlphaStrength(g0, y0);
   }
   return m;

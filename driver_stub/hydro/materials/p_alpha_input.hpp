@@ -7,7 +7,6 @@
 #include <string>
 #include <string_view>
 
-#include "driver_stub/hydro/input/deck.hpp"
 #include "driver_stub/hydro/materials/p_alpha.hpp"
 #include "driver_stub/hydro/materials/p_alpha_strength.hpp"
 
@@ -18,8 +17,10 @@ struct PAlphaMaterial {
   PAlphaStrength strength;
 };
 
-/// `ep` may be null (no strength).
-PAlphaMaterial make_p_alpha(std::string_view deck_file, const EosEntry& eos, const EpEntry* ep,
+/// The material of the palpha line at `line` naming VP_data row `row`; `vm` may be null (no
+/// strength).
+PAlphaMaterial make_p_alpha(std::string_view deck_file, int line, const std::string& row,
+                            const PAlphaParams& params, const VonMisesParams* vm,
                             const std::string& vp_file);
 
 }  // namespace ver::hydro

@@ -6,6 +6,13 @@
 
 namespace ver::hydro {
 
+/// matep N VM <name> [G0= Y0=]: von Mises strength of a P-alpha material, the solid's shear
+/// modulus and yield (0: from the row, rho0s b0^2 and Y1C), scaled by 1/alpha in the cell.
+struct VonMisesParams {
+  double g0 = 0.0;   // dyn/cm2
+  double y0 = -1.0;  // dyn/cm2 (< 0: the row's Y1C)
+};
+
 class PAlphaStrength {
  public:
   PAlphaStrength() = default;

@@ -5,9 +5,21 @@
 //   G = Y = 0 at and above the melt temperature (a constant here).
 #pragma once
 
-#include "driver_stub/hydro/input/deck.hpp"
-
 namespace ver::hydro {
+
+/// Steinberg-Guinan strength (Steinberg 1996), host units.
+struct SteinbergGuinanParams {
+  double g0 = 4.77e11;  // dyn/cm2 (47.7 GPa)
+  double y0 = 1.2e9;    // dyn/cm2 (0.12 GPa)
+  double ymax = 6.4e9;  // dyn/cm2 (0.64 GPa)
+  double beta = 36.0;
+  double n = 0.45;
+  double a = 2.83e-12;                   // 1/(dyn/cm2) (2.83 1/Mbar)
+  double b = 3.77e-4 * 11604.51812;      // 1/eV (3.77e-4 1/K)
+  double eps_i = 0.0;                    // initial plastic strain
+  double t_melt = 1790.0 / 11604.51812;  // eV
+  double t_ref = 300.0 / 11604.51812;    // eV, the reference of the temperature term
+};
 
 class SteinbergGuinan {
  public:

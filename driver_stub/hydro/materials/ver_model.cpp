@@ -147,8 +147,7 @@ int VerModel::threads() const {
   return pool_ ? pool_->threads() : 1;
 }
 
-void VerModel::setup(std::string_view file, const EosEntry& eos, const EpEntry& ep,
-                     const std::string& vp_file) {
+void VerModel::setup(std::string_view file, const VerLines& lines, const std::string& vp_file) {
   register_host_messages();
   take_host_messages();
   int ierr = 0;
@@ -156,13 +155,13 @@ void VerModel::setup(std::string_view file, const EosEntry& eos, const EpEntry& 
   verabi_(&version, &nui, &ngc, &ndc, &nec, &nxce, &nxeos, &ierr);
   if (ierr != VER_OK || version != VER_ABI_VERSION || nui != VER_NUI || ngc != VER_NGC ||
       ndc != VER_NDC || nec != VER_NEC || nxce != kCe || nxeos != kEos)
-    deck_fail(file, eos.line, "ve",
+    deck_fail(file, lines.eos_line, "ve",
               fmt::format("the linked VER library has ABI version {} with sizes {} {} {} {} {} "
                           "{}; this host was built for version {}",
                           version, nui, ngc, ndc, nec, nxce, nxeos, VER_ABI_VERSION));
   // The EOS deck (CTH reads it first): EOSVEI, EOSVEK.
-  eosvei_(&eos.ve.r0, &eos.ve.t0, &eos.ve.cv, ec_.data(), &ierr);
-  if (ierr != VER_OK) hook_fail(file, eos.line, "ve", "EOSVEI", ierr);
+  eosvei_(&lines.ve.r0, &lines.ve.t0, &lines.ve.cv, ec_.data(), &ierr);
+  if (ierr != VER_OK) hook_fail(file, lines.eos_line, "ve", "EOSVEI", ierr);
   int nx_eos = 0;
   std::string names_eos(400, ' '), keys_eos(80, ' ');
   std::array<double, kEos> rinit_eos{};
@@ -170,13 +169,13 @@ void VerModel::setup(std::string_view file, const EosEntry& eos, const EpEntry& 
   std::array<int, kEos> adv_eos{}, type_eos{};
   eosvek_(ec_.data(), &nx_eos, names_eos.data(), keys_eos.data(), rinit_eos.data(), rdim_eos.data(),
           adv_eos.data(), type_eos.data(), &ierr, names_eos.size(), keys_eos.size());
-  if (ierr != VER_OK || nx_eos != kEos) hook_fail(file, eos.line, "ve", "EOSVEK", ierr);
+  if (ierr != VER_OK || nx_eos != kEos) hook_fail(file, lines.eos_line, "ve", "EOSVEK", ierr);
   // The EP deck: UINEP, the deck's overrides of UI, UINCHK, UINISV.
-  uinep_(vp_file.data(), ep.name.data(), ui_.data(), &ierr, vp_file.size(), ep.name.size());
-  if (ierr != VER_OK) hook_fail(file, ep.line, "matep", "UINEP", ierr);
-  for (const auto& [key, value] : ep.overrides) ui_[*ui_index(key) - 1] = value;
+  uinep_(vp_file.data(), lines.row.data(), ui_.data(), &ierr, vp_file.size(), lines.row.size());
+  if (ierr != VER_OK) hook_fail(file, lines.ep_line, "matep", "UINEP", ierr);
+  for (const auto& [key, value] : lines.overrides) ui_[*ui_index(key) - 1] = value;
   uinchk_(ui_.data(), gc_.data(), dc_.data(), ec_.data(), &ierr);
-  if (ierr != VER_OK) hook_fail(file, ep.line, "matep", "UINCHK", ierr);
+  if (ierr != VER_OK) hook_fail(file, lines.ep_line, "matep", "UINCHK", ierr);
   int nx_ce = 0;
   std::string names_ce(500, ' '), keys_ce(100, ' ');
   std::array<double, kCe> rinit_ce{};
@@ -185,11 +184,11 @@ void VerModel::setup(std::string_view file, const EosEntry& eos, const EpEntry& 
   uinisv_(ui_.data(), gc_.data(), dc_.data(), &nx_ce, names_ce.data(), keys_ce.data(),
           rinit_ce.data(), rdim_ce.data(), adv_ce.data(), type_ce.data(), &ierr, names_ce.size(),
           keys_ce.size());
-  if (ierr != VER_OK || nx_ce != kCe) hook_fail(file, ep.line, "matep", "UINISV", ierr);
+  if (ierr != VER_OK || nx_ce != kCe) hook_fail(file, lines.ep_line, "matep", "UINISV", ierr);
   vars_ = registered(kCe, names_ce, keys_ce, rinit_ce.data(), adv_ce.data(), type_ce.data(), file,
-                     ep.line, "matep", "UINISV");
+                     lines.ep_line, "matep", "UINISV");
   auto eos_vars = registered(kEos, names_eos, keys_eos, rinit_eos.data(), adv_eos.data(),
-                             type_eos.data(), file, eos.line, "ve", "EOSVEK");
+                             type_eos.data(), file, lines.eos_line, "ve", "EOSVEK");
   vars_.insert(vars_.end(), eos_vars.begin(), eos_vars.end());
   take_host_messages();  // UINCHK's summary line
 }

@@ -7,14 +7,29 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "abi/ver_abi.h"
 #include "driver_stub/hydro/cycle/timing.hpp"
-#include "driver_stub/hydro/input/deck.hpp"
 #include "driver_stub/hydro/materials/extra_variable.hpp"
 
 namespace ver::hydro {
+
+/// mat<N> ve <name> R0= T0= CV= (report 5.3: rho0, rho0g, rho0s)
+struct VeParams {
+  double r0 = 0.0, t0 = 0.0, cv = 0.0;
+};
+
+/// The deck lines of a VER material: the eos line and the matep line (VP_data row, UI keys set).
+struct VerLines {
+  int eos_line = 0;
+  VeParams ve;
+  int ep_line = 0;
+  std::string row;
+  std::vector<std::pair<std::string, double>> overrides;
+};
 
 class BlockPool;
 
@@ -42,8 +57,7 @@ class VerModel {
 
   /// EOSVEI and EOSVEK (the eos line), UINEP, the deck's UI overrides, UINCHK, UINISV (the
   /// matep line). Throws DeckError naming the deck line and quoting the hooks' messages.
-  void setup(std::string_view deck_file, const EosEntry& eos, const EpEntry& ep,
-             const std::string& vp_file);
+  void setup(std::string_view deck_file, const VerLines& lines, const std::string& vp_file);
 
   const std::vector<ExtraVariable>& variables() const { return vars_; }
   double rho0() const { return dc_[VER_DC_RHO0 - 1]; }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "driver_stub/hydro/input/ui_keys.hpp"
+#include "driver_stub/hydro/materials/ver_material.hpp"
 
 namespace ver::hydro {
 
@@ -21,11 +22,12 @@ std::vector<std::string> HostRangeCheck::scan(const Hydro& h) {
   const State& s = h.state;
   for (int k = 0; k < h.nmat(); ++k) {
     const Material& m = h.materials[k];
-    if (m.eos != EosKind::kVer) continue;
+    const VerModel* ver = ver_model_of(*m.model);
+    if (ver == nullptr) continue;
     int tet = -1;
     for (int r = 0; r < m.nxv(); ++r)
       if (m.vars[r].key == "TET") tet = r;
-    const double rhos = m.ver.ui()[static_cast<std::size_t>(*ui_index("RHOS"))];
+    const double rhos = ver->ui()[static_cast<std::size_t>(*ui_index("RHOS"))];
     const MaterialField& f = s.mats[k];
     const auto say = [&](int kind, int j, std::string_view what, double value,
                          std::string_view limit) {

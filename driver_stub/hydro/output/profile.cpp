@@ -15,7 +15,7 @@ namespace {
 /// The extra variables written for material m: all of a host material's; VER's CE group only
 /// (the EOS group is a copy of it after VERSWP).
 int written_extra(const Material& m) {
-  return m.eos == EosKind::kVer ? VerModel::kCe : m.nxv();
+  return m.model->written_extra();
 }
 
 }  // namespace

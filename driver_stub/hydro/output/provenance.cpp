@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "driver_stub/hydro/input/deck_lexer.hpp"
+#include "driver_stub/hydro/materials/material_kind.hpp"
 
 namespace ver::hydro {
 
@@ -46,9 +47,9 @@ std::vector<VpRow> vp_rows(const Deck& deck, const std::filesystem::path& vp_dat
     rows.push_back(VpRow{upper(name), 0, ""});
   };
   for (const auto& ep : deck.ep)
-    if (ep.kind == EpKind::kVer) add(ep.name);
+    if (const std::string row = ep.kind->vp_row(ep); !row.empty()) add(row);
   for (const auto& e : deck.eos)
-    if (e.kind == EosKind::kPAlpha) add(e.name);
+    if (const std::string row = e.kind->vp_row(e); !row.empty()) add(row);
   if (rows.empty() || vp_data.empty()) return rows;
   std::ifstream in(vp_data);
   std::string line, current, text;

@@ -126,11 +126,8 @@ void put_body(Writer& w, const Hydro& h, const RunBook& book) {
     w.pod(e.t);
     w.pod(e.cycle);
   }
-  for (const auto& m : h.materials) {
-    if (m.eos != EosKind::kVer) continue;
-    w.vec(std::vector<double>(m.ver.ui().begin(), m.ver.ui().end()));
-    w.vec(std::vector<double>(m.ver.dc().begin(), m.ver.dc().end()));
-  }
+  for (const auto& m : h.materials)
+    for (const auto& constants : m.model->dump_constants()) w.vec(constants);
 }
 
 }  // namespace
@@ -212,11 +209,12 @@ void read_dump(Hydro& h, RunBook& book, const std::filesystem::path& file) {
     b.edits.push_back(std::move(e));
   }
   for (const auto& m : h.materials) {
-    if (m.eos != EosKind::kVer) continue;
-    const auto ui = r.vec(m.ver.ui().size());
-    const auto dc = r.vec(m.ver.dc().size());
-    if (!std::equal(ui.begin(), ui.end(), m.ver.ui().begin()) ||
-        !std::equal(dc.begin(), dc.end(), m.ver.dc().begin()))
+    bool same = true;
+    for (const auto& constants : m.model->dump_constants()) {
+      const auto read = r.vec(constants.size());
+      same = same && std::equal(read.begin(), read.end(), constants.begin());
+    }
+    if (!same)
       throw DumpError(
           fmt::format("{}: the constants of material '{}' differ from the dump's "
                       "(VP_data or the deck changed)",

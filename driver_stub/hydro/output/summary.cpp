@@ -40,10 +40,10 @@ std::string timing_json(const Hydro& h, double wall_seconds) {
     const Material& m = h.materials[k];
     j.begin_object();
     j.string("name", m.name);
-    if (m.eos == EosKind::kVer) {
-      j.string("kind", "VER hooks");
-      j.integer("threads", m.ver.threads());
-      const HookClocks& c = m.ver.clocks();
+    if (const HookClocks* hooks = m.model->hook_clocks(); hooks != nullptr) {
+      j.string("kind", std::string(m.model->kind()));
+      j.integer("threads", m.model->threads());
+      const HookClocks& c = *hooks;
       clock_object(j, "VERDRV", c.verdrv);
       clock_object(j, "VERSWP", c.verswp);
       clock_object(j, "EOSVEV", c.eosvev);
@@ -60,7 +60,7 @@ std::string timing_json(const Hydro& h, double wall_seconds) {
       j.number("ns_per_cell_cycle", cycles > 0 ? 1e9 * all / cycles : 0.0);
       j.number("cpu_ns_per_cell_cycle", cycles > 0 ? 1e9 * cpu / cycles : 0.0);
     } else {
-      j.string("kind", "host");
+      j.string("kind", std::string(m.model->kind()));
       const WallClock& eos = h.clocks.eos[k];
       const WallClock& strength = h.clocks.strength[k];
       clock_object(j, "eos", eos);
@@ -172,7 +172,7 @@ std::string summary_json(const Hydro& h, const RunBook& book, double wall_second
   j.integer("newton_max", s.counters.newton_max);
   j.end_object();
   bool has_ver = false;
-  for (const auto& m : h.materials) has_ver = has_ver || m.eos == EosKind::kVer;
+  for (const auto& m : h.materials) has_ver = has_ver || m.model->tracks_theta();
   if (has_ver) {
     j.begin_object("theta");
     j.number("min", s.counters.theta_min);
