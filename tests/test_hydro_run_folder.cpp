@@ -309,7 +309,7 @@ TEST(RunFolder, RangeWarningInTheSummaryOnceAndNotForAShippedDeck) {
   ASSERT_GE(w.size(), 1u);
   const std::string first = w[0];
   EXPECT_NE(first.find("material sand, cell "), std::string::npos) << first;
-  EXPECT_NE(first.find("p (GPa) = "), std::string::npos) << first;
+  EXPECT_NE(first.find(": p = "), std::string::npos) << first;
   const std::string limit = "(p <= 60 GPa";
   int said = 0;
   for (const auto& line : w) said += std::string(line).find(limit) != std::string::npos;

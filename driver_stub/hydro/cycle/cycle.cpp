@@ -31,14 +31,7 @@ CycleFailure check_state(Hydro& h) {
         const bool finite = std::isfinite(f.rho[j]) && std::isfinite(f.e[j]) &&
                             std::isfinite(f.p[j]) && std::isfinite(f.T[j]) &&
                             std::isfinite(f.s[6 * j]);
-        if (!finite) {
-          CycleFailure fail;
-          fail.failed = true;
-          fail.cell = j;
-          fail.material = k;
-          fail.reason = "a non-finite value in the state";
-          return fail;
-        }
+        if (!finite) return failure_at(k, j, "a non-finite value in the state");
       }
       if (CycleFailure fail = cycle_failure(m.check(span_of(h, k, r), s.counters), k, r.first);
           fail.failed)

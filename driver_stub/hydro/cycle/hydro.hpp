@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "driver_stub/hydro/cycle/runs.hpp"
@@ -43,6 +44,11 @@ struct CycleFailure {
   int material = -1;
   std::string reason;
 };
+
+/// A failure at `cell` (mesh numbering) of `material` (-1: of the cell, not of one material).
+inline CycleFailure failure_at(int material, int cell, std::string reason) {
+  return CycleFailure{true, cell, material, std::move(reason)};
+}
 
 struct Hydro {
   Deck deck;

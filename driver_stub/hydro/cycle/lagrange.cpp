@@ -20,11 +20,8 @@ CycleFailure lagrange_move(Hydro& h, double dt) {
     const double v = s.x[j + 1] - s.x[j];
     h.v_new[j] = v;
     if (!(v > 0.0)) {
-      CycleFailure f;
-      f.failed = true;
-      f.cell = j;
-      f.reason = fmt::format("cell volume {:.3g} cm after the move (tangled mesh)", v);
-      return f;
+      return failure_at(-1, j,
+                        fmt::format("cell volume {:.3g} cm after the move (tangled mesh)", v));
     }
     double mass = 0.0, c_max = 0.0;
     for (int k = 0; k < nm; ++k) {
@@ -52,12 +49,7 @@ CycleFailure lagrange_move(Hydro& h, double dt) {
         continue;
       }
       if (!(vm[k] > 0.0)) {
-        CycleFailure fail;
-        fail.failed = true;
-        fail.cell = j;
-        fail.material = k;
-        fail.reason = "material volume not positive after the move";
-        return fail;
+        return failure_at(k, j, "material volume not positive after the move");
       }
       w.vol_new[j] = vm[k];
       w.rho_new[j] = f.mass[j] / vm[k];

@@ -20,13 +20,7 @@ inline BlockCalls calls_of(Hydro& h, int k) {
 /// The cycle's failure of material k from a block call on the cells from `first` (none when the
 /// call succeeded).
 inline CycleFailure cycle_failure(const BlockFailure& f, int k, int first) {
-  CycleFailure c;
-  if (!f.failed) return c;
-  c.failed = true;
-  c.material = k;
-  c.cell = first + f.cell;
-  c.reason = f.reason;
-  return c;
+  return f.failed ? failure_at(k, first + f.cell, f.reason) : CycleFailure{};
 }
 
 }  // namespace ver::hydro

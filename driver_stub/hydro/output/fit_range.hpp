@@ -1,7 +1,7 @@
 // The host's check of the VER materials against the range the model was fitted for
-// (docs/eos.md, "Range of the fit"): at every edit, the first cell of each kind of excursion
-// (pressure, mixture temperature, solid compression estimated from theta) is reported once,
-// with its cell, position, time and value, on the log and in summary.json.
+// (fit_envelope.hpp, docs/eos.md "Range of the fit"): at every edit, the first cell of each
+// kind of excursion (pressure, mixture temperature, solid compression estimated from theta) is
+// reported once, with its cell, position, time and value, on the log and in summary.json.
 #pragma once
 
 #include <array>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "driver_stub/hydro/cycle/hydro.hpp"
+#include "driver_stub/hydro/output/fit_envelope.hpp"
 
 namespace ver::hydro {
 
@@ -19,7 +20,7 @@ class HostRangeCheck {
   const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
-  std::array<bool, 3> said_{};
+  std::array<bool, kFitKinds> said_{};
   std::vector<std::string> warnings_;
 };
 
