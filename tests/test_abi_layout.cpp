@@ -10,8 +10,11 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "abi/dc_table.hpp"
 #include "ep_module/vp_keys.hpp"
@@ -150,3 +153,86 @@ TEST(AbiLayout, EveryEntryPointHasAFortranInterface) {
 }
 
 }  // namespace
+
+namespace {
+
+/// The (index, name) pairs of the tables of docs/abi.md section 3: a cell "N", "N, M" or "N..M"
+/// followed by a cell whose first backticked words are the names ("`VER_DC_EDOT1`,
+/// `VER_DC_EDOT2`"; "`VER_GC_UNIT_LENGTH/MASS`" stands for VER_GC_UNIT_LENGTH, VER_GC_UNIT_MASS;
+/// one name over a range "21..34" is the range's first index).
+std::vector<std::pair<long, std::string>> documented_indices(const std::string& doc) {
+  std::vector<std::pair<long, std::string>> out;
+  const std::size_t from = doc.find("## 3. The arrays"), to = doc.find("## 4. ");
+  std::istringstream lines(doc.substr(from, to - from));
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.rfind("|", 0) != 0) continue;
+    std::vector<std::string> cells;
+    std::istringstream row(line.substr(1));
+    for (std::string cell; std::getline(row, cell, '|');) cells.push_back(cell);
+    for (std::size_t c = 0; c + 1 < cells.size(); ++c) {
+      std::vector<long> idx;
+      std::string text = cells[c];
+      bool range = text.find("..") != std::string::npos;
+      for (char& ch : text)
+        if (ch == ',' || ch == '.') ch = ' ';
+      std::istringstream words(text);
+      std::string w;
+      bool numeric = true;
+      while (words >> w) {
+        if (w.find_first_not_of("0123456789") != std::string::npos) numeric = false;
+        if (numeric) idx.push_back(std::stol(w));
+      }
+      if (!numeric || idx.empty()) continue;
+      std::vector<std::string> names;
+      const std::string& cell = cells[c + 1];
+      for (std::size_t at = cell.find("`VER_"); at != std::string::npos;
+           at = cell.find("`VER_", at + 1)) {
+        const std::size_t end = cell.find('`', at + 1);
+        std::string name = cell.substr(at + 1, end - at - 1);
+        const std::size_t slash = name.find('/');
+        if (slash == std::string::npos) {
+          names.push_back(name);
+        } else {  // PREFIX_A/B/C
+          const std::size_t stem = name.rfind('_', slash) + 1;
+          std::istringstream parts(name.substr(stem));
+          for (std::string p; std::getline(parts, p, '/');)
+            names.push_back(name.substr(0, stem) + p);
+        }
+        if (cell.compare(end + 1, 2, ", ") != 0) break;  // a list goes on after ", "
+      }
+      if (names.empty()) continue;
+      if (range && names.size() > 1) {  // N..M over M - N + 1 names
+        const long first = idx.front();
+        idx.clear();
+        for (std::size_t i = 0; i < names.size(); ++i) idx.push_back(first + static_cast<long>(i));
+      }
+      for (std::size_t i = 0; i < names.size() && i < idx.size(); ++i)
+        out.emplace_back(idx[i], names[i]);
+      ++c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(AbiDocs, TheArrayTablesOfAbiMdAreTheGeneratedHeaders) {
+  const std::map<std::string, long> header = header_constants();
+  const auto doc = documented_indices(read(std::filesystem::path(VER_SOURCE_DIR) / "docs/abi.md"));
+  std::set<std::string> seen;
+  for (const auto& [index, name] : doc) {
+    SCOPED_TRACE(name);
+    const auto it = header.find(name);
+    ASSERT_NE(it, header.end()) << "docs/abi.md names a constant the header does not define";
+    EXPECT_EQ(index, it->second) << "docs/abi.md gives another index than the header";
+    EXPECT_TRUE(seen.insert(name).second) << "documented twice";
+  }
+  // and every index of UI, GC, DC, EC the header defines is in the tables
+  for (const auto& [name, value] : header)
+    for (const char* prefix : {"VER_UI_", "VER_GC_", "VER_DC_", "VER_EC_"})
+      if (name.rfind(prefix, 0) == 0) {
+        EXPECT_EQ(seen.count(name), 1u) << name << " undocumented";
+      }
+  EXPECT_EQ(seen.size(), 33u + 7u + 21u + 6u);
+}
