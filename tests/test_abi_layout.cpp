@@ -236,3 +236,44 @@ TEST(AbiDocs, TheArrayTablesOfAbiMdAreTheGeneratedHeaders) {
       }
   EXPECT_EQ(seen.size(), 33u + 7u + 21u + 6u);
 }
+
+TEST(AbiDocs, TheCeTableOfAbiMdIsTheVariableTable) {
+  const std::string doc = read(std::filesystem::path(VER_SOURCE_DIR) / "docs/abi.md");
+  const std::size_t from = doc.find("## 4. The extra variables"), to = doc.find("EOS group");
+  std::istringstream lines(doc.substr(from, to - from));
+  const auto& ce = ver::isv::ce_variables();
+  std::size_t rows = 0;
+  std::string line;
+  while (std::getline(lines, line)) {
+    // | rows | keys | meaning | unit | IADVCT | ITYPE | initial |
+    if (line.rfind("| ", 0) != 0 || line.rfind("| rows", 0) == 0) continue;
+    std::vector<std::string> cells;
+    std::istringstream row(line.substr(1));
+    for (std::string cell; std::getline(row, cell, '|');) cells.push_back(cell);
+    ASSERT_GE(cells.size(), 6u) << line;
+    std::istringstream keys(cells[1]), iadvct(cells[4]);
+    std::string types = cells[5];
+    for (char& ch : types)
+      if (ch == ',') ch = ' ';
+    std::istringstream itype(types);
+    int advect = -1, type = 0;
+    iadvct >> advect;
+    std::size_t first = 0, last = 0;
+    char dash = 0;
+    std::istringstream(cells[0]) >> first >> dash >> last;
+    if (dash != '-') last = first;
+    for (std::size_t r = first; r <= last; ++r, ++rows) {
+      SCOPED_TRACE(line);
+      ASSERT_LE(r, ce.size());
+      ASSERT_EQ(r, rows + 1) << "the rows follow each other";
+      std::string key;
+      keys >> key;
+      if (!(itype >> type)) type = 0;
+      const ver::isv::Variable& v = ce[r - 1];
+      EXPECT_EQ(key, v.key);
+      EXPECT_EQ(advect, static_cast<int>(v.advection));
+      EXPECT_EQ(type, v.type);
+    }
+  }
+  EXPECT_EQ(rows, ce.size());
+}
