@@ -82,6 +82,27 @@ TEST(Hydro2dYoungs, CutVolumeIsTheTargetForRandomNormalsAndFractions) {
   std::printf("[ ] %d cuts, at most %d Brent iterations\n", cuts, most);
 }
 
+TEST(Hydro2dYoungs, NearlyAxisAlignedNormalsCutTheirTargets) {
+  // n = (1e-16, -1): the two top vertices' n.p differ by 1.7e-18, below the rounding of n.p
+  // itself (the vertices are ordered by n.(p_k - p_best)); the remap's first tests met such
+  // normals with targets of 1e-17 of the cell, which did not converge: a part below 1e-15 of
+  // the region is now the empty side
+  const Polygon cell = ver::hydro2d::rectangle(0.0066666666666666541, 0.023333333333333317, 0.0,
+                                               0.016666666666666666);
+  for (const auto g : {Geometry::kPlanar, Geometry::kAxisymmetric})
+    for (const double tilt : {8.1e-17, -8.1e-17, 1e-16})
+      for (const double f : {1e-14, 1e-12, 1e-9, 0.5}) {
+        const double v = ver::hydro2d::polygon_volume(g, cell, 0.0);
+        const auto cut = ver::hydro2d::cut_region(g, cell, 0.0, tilt, -1.0, f * v);
+        EXPECT_TRUE(cut.converged) << tilt << " " << f;
+        EXPECT_LT(cut.iterations, 30);
+        EXPECT_NEAR(volume_below(g, cell, 0.0, cut.line), f * v, 1e-12 * f * v) << tilt << " " << f;
+        const auto empty = ver::hydro2d::cut_region(g, cell, 0.0, tilt, -1.0, 1e-17 * v);
+        EXPECT_TRUE(empty.converged);
+        EXPECT_EQ(volume_below(g, cell, 0.0, empty.line), 0.0);
+      }
+}
+
 TEST(Hydro2dYoungs, KnownLinesGiveTheirExactVolumes) {
   const double r0 = 0.3, dr = 0.2, dz = 0.5;
   const Polygon cell = ver::hydro2d::rectangle(0.0, dr, 0.0, dz);

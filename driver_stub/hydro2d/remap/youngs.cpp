@@ -39,26 +39,30 @@ Cut cut_region(Geometry geometry, const Polygon& region, double r_origin, double
                double target) {
   Cut cut;
   cut.line = {nr, nz, 0.0};
-  int k_lo = 0, k_hi = 0;
-  double lo = 0.0, hi = 0.0;
-  for (int k = 0; k < region.n; ++k) {
-    const double s = nr * region.v[k].r + nz * region.v[k].z;
-    if (k == 0 || s < lo) {
-      lo = s;
-      k_lo = k;
-    }
-    if (k == 0 || s > hi) {
-      hi = s;
-      k_hi = k;
-    }
+  if (region.n > 0) {
+    cut.line.ar = region.v[0].r;
+    cut.line.az = region.v[0].z;
   }
+  // the extreme vertices, compared by n.(p_k - p_best): differences of nearby coordinates keep
+  // the order of two vertices whose n.p differ far below the rounding of n.p itself
+  int k_lo = 0, k_hi = 0;
+  auto along = [&](int k, int from) {
+    return nr * (region.v[k].r - region.v[from].r) + nz * (region.v[k].z - region.v[from].z);
+  };
+  for (int k = 1; k < region.n; ++k) {
+    if (along(k, k_lo) < 0.0) k_lo = k;
+    if (along(k, k_hi) > 0.0) k_hi = k;
+  }
+  const double lo = region.n > 0 ? along(k_lo, 0) : 0.0;
+  const double hi = region.n > 0 ? along(k_hi, 0) : 0.0;
   const double total = polygon_volume(geometry, region, r_origin);
-  if (region.n < 3 || !(total > 0.0) || !(target > 0.0)) {
+  // a part below 1e-15 of the region is round-off: the empty (or the full) side
+  if (region.n < 3 || !(total > 0.0) || !(target > kCutNegligible * total)) {
     cut.line.d = lo;
     cut.converged = true;
     return cut;
   }
-  if (target >= total) {
+  if (target >= (1.0 - kCutNegligible) * total) {
     cut.line.d = hi;
     cut.volume = total;
     cut.converged = true;
@@ -70,11 +74,11 @@ Cut cut_region(Geometry geometry, const Polygon& region, double r_origin, double
   const double want = below ? target : total - target;
   const Point ref = region.v[below ? k_lo : k_hi];
   const Polygon local = shifted(region, ref.r, ref.z);
-  Side side{geometry, &local, r_origin + ref.r, cut.line, below};
+  Side side{geometry, &local, r_origin + ref.r, Line{nr, nz, 0.0, 0.0, 0.0}, below};
   const double dir = below ? 1.0 : -1.0;  // t grows into the region
   auto g = [&](double t) { return side(dir * t) - want; };
   // Brent's method on [a, b] = [0, span]: g(0) = -want < 0, g(span) = total - want > 0
-  double a = 0.0, b = hi - lo, fa = -want, fb = total - want;
+  double a = 0.0, b = region.n > 0 ? along(k_hi, k_lo) : 0.0, fa = -want, fb = total - want;
   double c = a, fc = fa, d = b - a, e = d;
   const double vtol = 1e-14 * want;
   for (cut.iterations = 1; cut.iterations <= kCutMaxIterations; ++cut.iterations) {

@@ -17,16 +17,18 @@ Line youngs_normal(const double f[3][3], const double rc[3], const double zc[3])
 
 /// The outcome of a line constant solve.
 struct Cut {
-  Line line;            // nr, nz of the normal; d such that the material side holds target
+  Line line;            // the normal, an anchor vertex and d: the material side holds target
   double volume = 0.0;  // the material side's volume at d
   int iterations = 0;
   bool converged = false;  // |volume - target| <= 1e-14 target, or the bracket at round-off
 };
 
 inline constexpr int kCutMaxIterations = 100;
+inline constexpr double kCutNegligible = 1e-15;  // a smaller part of a region is round-off
 
 /// Solves for d such that the part of the convex `region` (r measured from r_origin) with
-/// nr r + nz z <= d has the volume `target` (clamped into [0, volume(region)]): Brent's
+/// nr r + nz z <= d has the volume `target` (clamped into [0, volume(region)]; a target
+/// within 1e-15 of the region's volume of either end gives that end's extreme vertex): Brent's
 /// method on the bracket spanned by the region's vertices, on the smaller of the two sides and
 /// in coordinates from that side's extreme vertex (so that a fraction near 1 is as precise as
 /// one near 0), tolerance 1e-14 relative, at most kCutMaxIterations.

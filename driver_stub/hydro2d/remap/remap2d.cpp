@@ -1,0 +1,31 @@
+#include "driver_stub/hydro2d/remap/remap2d.hpp"
+
+#include "driver_stub/hydro2d/remap/remap_work.hpp"
+#include "driver_stub/hydro2d/remap/sweep_materials.hpp"
+#include "driver_stub/hydro2d/remap/sweep_partition.hpp"
+#include "driver_stub/hydro2d/remap/swept_volumes.hpp"
+
+namespace ver::hydro2d {
+
+Remap2dReport remap2d(State2d& s, const std::vector<hydro::Material>& materials,
+                      const Remap2dOptions& options) {
+  Remap2dReport report;
+  Remap2dWork w(s, materials);
+  swept_volumes(s, w);
+  const RzMesh& m = s.mesh;
+  // Strang-like alternation: r then z on even cycles, z then r on odd ones
+  const bool r_first = s.cycle % 2 == 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    const Axis axis{(pass == 0) == r_first, m.nr, m.nz};
+    if (!partition_sweep(s, axis, w, report)) return report;
+    material_sweep(s, materials, axis, w, pass == 1, options.vf_min);
+  }
+  for (int j = 0; j <= m.nz; ++j)
+    for (int i = 0; i <= m.nr; ++i) {
+      s.r[m.node(i, j)] = m.r[i];
+      s.z[m.node(i, j)] = m.z[j];
+    }
+  return report;
+}
+
+}  // namespace ver::hydro2d

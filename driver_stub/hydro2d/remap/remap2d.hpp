@@ -1,0 +1,36 @@
+// The Eulerian remap of the 2D host (docs/host2d.md, "Remap"): after the Lagrangian step,
+// every material's volume, mass, energy, stress deviator and extra variables (by their IADVCT
+// flag) go back to the fixed mesh by directionally split sweeps (r then z on even cycles, z
+// then r on odd ones), each a 1D remap along the mesh's rows or columns with the 1D host's
+// conventions: volume fluxes of each material from Youngs' PLIC in mixed cells, van Leer
+// limited values within each material, the void as the unfilled part of a cell.
+#pragma once
+
+#include <vector>
+
+#include "driver_stub/hydro/cycle/hydro.hpp"
+#include "driver_stub/hydro2d/cycle/state2d.hpp"
+
+namespace ver::hydro2d {
+
+struct Remap2dOptions {
+  double vf_min = 1e-10;  // smaller volume fractions are removed at the end (and counted)
+  bool debar = true;      // the kinetic energy the momentum remap removes goes to the cells
+};
+
+/// What a remap did: a failure (the cycle is then cut), and the interface solves' statistics.
+struct Remap2dReport {
+  hydro::CycleFailure failure;
+  long cuts = 0;               // line constant solves
+  int cut_iterations_max = 0;  // the most one took
+  long cut_failures = 0;       // solves that did not converge (their best estimate is used)
+};
+
+/// Remaps s (nodes at their Lagrangian positions, the fields of the moved cells: the contract
+/// of state2d.hpp) to s.mesh. Fails, leaving s partly remapped (the caller restores the
+/// cycle's saved start), when a moved cell no longer overlaps its fixed cell along r or z, or
+/// a face crosses the axis.
+Remap2dReport remap2d(State2d& s, const std::vector<hydro::Material>& materials,
+                      const Remap2dOptions& options);
+
+}  // namespace ver::hydro2d

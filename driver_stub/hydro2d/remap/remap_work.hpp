@@ -1,0 +1,42 @@
+// The remap's scratch (allocated once per remap call) and the indexing of a split sweep: a
+// sweep runs along the lines of the mesh (rows for r, columns for z); position p of a line is
+// its p-th cell, and its faces are p = 0 .. length.
+#pragma once
+
+#include <vector>
+
+#include "driver_stub/hydro/materials/material.hpp"
+#include "driver_stub/hydro2d/cycle/state2d.hpp"
+
+namespace ver::hydro2d {
+
+struct Axis {
+  bool along_r = true;
+  int nr = 0, nz = 0;
+  int lines() const { return along_r ? nz : nr; }
+  int length() const { return along_r ? nr : nz; }
+  int cell(int line, int p) const { return along_r ? line * nr + p : p * nr + line; }
+  /// Index into the swept volumes of this direction (dv_r: j (nr + 1) + i; dv_z: j nr + i).
+  int face(int line, int p) const { return along_r ? line * (nr + 1) + p : p * nr + line; }
+};
+
+/// One material's sums of a sweep.
+struct MaterialSums {
+  std::vector<double> face_vol;             // signed volume flux per face (towards +r or +z), cm3
+  std::vector<double> vol, mass, e, s, xv;  // extensive sums per cell (e: M e; s: V s)
+};
+
+struct Remap2dWork {
+  std::vector<double> dv_r, dv_z;  // swept volumes of the r faces and the z faces
+  std::vector<double> v_cur;       // the cells' volumes between the sweeps
+  std::vector<double> face_mass;   // total mass flux per face of the current sweep
+  std::vector<MaterialSums> mats;
+  Remap2dWork(const State2d& s, const std::vector<hydro::Material>& materials);
+};
+
+/// The shift of face p of a line along the sweep's coordinate that sweeps the volume dv
+/// (axisymmetric r faces: pi ((r + w)^2 - r^2) dz = dv). False when the face would cross
+/// the axis.
+bool face_shift(const RzMesh& mesh, const Axis& axis, int line, int p, double dv, double& w);
+
+}  // namespace ver::hydro2d
