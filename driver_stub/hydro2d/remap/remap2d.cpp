@@ -1,5 +1,7 @@
 #include "driver_stub/hydro2d/remap/remap2d.hpp"
 
+#include "driver_stub/hydro2d/remap/remap_energy2d.hpp"
+#include "driver_stub/hydro2d/remap/remap_momentum2d.hpp"
 #include "driver_stub/hydro2d/remap/remap_work.hpp"
 #include "driver_stub/hydro2d/remap/sweep_materials.hpp"
 #include "driver_stub/hydro2d/remap/sweep_partition.hpp"
@@ -12,6 +14,7 @@ Remap2dReport remap2d(State2d& s, const std::vector<hydro::Material>& materials,
   Remap2dReport report;
   Remap2dWork w(s, materials);
   swept_volumes(s, w);
+  begin_momentum(s, w);
   const RzMesh& m = s.mesh;
   // Strang-like alternation: r then z on even cycles, z then r on odd ones
   const bool r_first = s.cycle % 2 == 0;
@@ -19,7 +22,9 @@ Remap2dReport remap2d(State2d& s, const std::vector<hydro::Material>& materials,
     const Axis axis{(pass == 0) == r_first, m.nr, m.nz};
     if (!partition_sweep(s, axis, w, report)) return report;
     material_sweep(s, materials, axis, w, pass == 1, options.vf_min);
+    momentum_sweep(s, axis, w, options.momentum_second_order);
   }
+  report.most_negative_loss = return_kinetic_energy(s, w, options.debar);
   for (int j = 0; j <= m.nz; ++j)
     for (int i = 0; i <= m.nr; ++i) {
       s.r[m.node(i, j)] = m.r[i];

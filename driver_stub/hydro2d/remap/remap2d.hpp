@@ -3,7 +3,9 @@
 // flag) go back to the fixed mesh by directionally split sweeps (r then z on even cycles, z
 // then r on odd ones), each a 1D remap along the mesh's rows or columns with the 1D host's
 // conventions: volume fluxes of each material from Youngs' PLIC in mixed cells, van Leer
-// limited values within each material, the void as the unfilled part of a cell.
+// limited values within each material, the void as the unfilled part of a cell; the node
+// momentum through the dual cells of each sweep, and DeBar's return of the kinetic energy the
+// momentum remap removes to the internal energy.
 #pragma once
 
 #include <vector>
@@ -16,14 +18,18 @@ namespace ver::hydro2d {
 struct Remap2dOptions {
   double vf_min = 1e-10;  // smaller volume fractions are removed at the end (and counted)
   bool debar = true;      // the kinetic energy the momentum remap removes goes to the cells
+  // node velocities carried van Leer limited (second order); false: the upwind node's
+  // (donor cell), whose loss is >= 0 at every node (remap_energy2d.hpp)
+  bool momentum_second_order = true;
 };
 
 /// What a remap did: a failure (the cycle is then cut), and the interface solves' statistics.
 struct Remap2dReport {
   hydro::CycleFailure failure;
-  long cuts = 0;               // line constant solves
-  int cut_iterations_max = 0;  // the most one took
-  long cut_failures = 0;       // solves that did not converge (their best estimate is used)
+  long cuts = 0;                    // line constant solves
+  int cut_iterations_max = 0;       // the most one took
+  long cut_failures = 0;            // solves that did not converge (their best estimate is used)
+  double most_negative_loss = 0.0;  // the most negative kinetic-energy loss of a node, erg
 };
 
 /// Remaps s (nodes at their Lagrangian positions, the fields of the moved cells: the contract

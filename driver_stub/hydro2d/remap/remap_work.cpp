@@ -14,6 +14,8 @@ Remap2dWork::Remap2dWork(const State2d& s, const std::vector<hydro::Material>& m
   dv_z.assign(static_cast<std::size_t>(m.nr * (m.nz + 1)), 0.0);
   v_cur.assign(cells, 0.0);
   face_mass.assign(faces, 0.0);
+  for (auto* a : {&node_mass, &pr, &pz, &node_ke})
+    a->assign(static_cast<std::size_t>(m.nodes()), 0.0);
   mats.resize(materials.size());
   for (std::size_t k = 0; k < materials.size(); ++k) {
     const auto nx = static_cast<std::size_t>(materials[k].nxv());

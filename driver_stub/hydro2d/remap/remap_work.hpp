@@ -31,6 +31,8 @@ struct Remap2dWork {
   std::vector<double> v_cur;       // the cells' volumes between the sweeps
   std::vector<double> face_mass;   // total mass flux per face of the current sweep
   std::vector<MaterialSums> mats;
+  // the node momentum (remap_momentum2d.hpp): masses, momenta and the kinetic-energy sums
+  std::vector<double> node_mass, pr, pz, node_ke;
   Remap2dWork(const State2d& s, const std::vector<hydro::Material>& materials);
 };
 

@@ -1,0 +1,21 @@
+// DeBar's correction of the 2D remap (docs/host2d.md, "Remap"), the 1D host's rule: per node,
+// the kinetic energy before the remap plus what the fluxes of both sweeps carried in
+// (0.5 Phi u_face^2) less what they carried out, minus 0.5 M u^2 after it, is what the
+// momentum remap dissipated there; it goes back into the internal energy of the node's cells
+// by their shares of the node's mass (a quarter of each cell's), and within a cell to its
+// materials by mass (the same specific energy to each). In axisymmetric geometry the radial
+// velocity of the nodes on the axis is set to 0 first (symmetry; radial momentum is not
+// conserved in r-z), and that kinetic energy is part of the loss.
+#pragma once
+
+#include "driver_stub/hydro2d/remap/remap_work.hpp"
+
+namespace ver::hydro2d {
+
+/// After the sweeps (w.node_mass the new node masses, s.ur, s.uz the remapped velocities):
+/// counts the loss in s.balance.remap_ke_loss and, with `debar`, returns it to the cells
+/// (s.balance.remap_ke_returned); a node without mass cannot take its share, which is counted
+/// as removed energy. Returns the most negative loss of a node (0 if none), for the tests.
+double return_kinetic_energy(State2d& s, Remap2dWork& w, bool debar);
+
+}  // namespace ver::hydro2d

@@ -1,0 +1,133 @@
+#include "driver_stub/hydro2d/remap/remap_momentum2d.hpp"
+
+#include <cmath>
+
+#include "driver_stub/hydro/remap/van_leer.hpp"
+
+namespace ver::hydro2d {
+
+namespace {
+
+/// Node p of node line q of the sweep (rows of nodes for r, columns for z).
+int node_of(const RzMesh& m, const Axis& axis, int q, int p) {
+  return axis.along_r ? m.node(p, q) : m.node(q, p);
+}
+
+/// The fixed coordinate of node p along the sweep.
+double coordinate(const RzMesh& m, const Axis& axis, int p) {
+  return axis.along_r ? m.r[p] : m.z[p];
+}
+
+/// The value of the node field v carried by the mass phi crossing the dual face between nodes
+/// p and p + 1 of node line q: the upwind node's, van Leer limited between nodes with mass.
+double face_value(const RzMesh& m, const Axis& axis, const std::vector<double>& M,
+                  const std::vector<double>& v, int q, int p, double phi, double swept,
+                  bool second_order) {
+  const int n = axis.length();
+  const int d = phi > 0.0 ? p : p + 1;
+  const int at = node_of(m, axis, q, d);
+  double value = v[at];
+  if (second_order && d > 0 && d < n) {
+    const int lo = node_of(m, axis, q, d - 1), hi = node_of(m, axis, q, d + 1);
+    if (M[lo] > 0.0 && M[at] > 0.0 && M[hi] > 0.0) {
+      const double x = coordinate(m, axis, d);
+      const double c = 0.5 * (coordinate(m, axis, p) + coordinate(m, axis, p + 1));
+      const double offset = phi > 0.0 ? (c - 0.5 * swept) - x : (c + 0.5 * swept) - x;
+      const double slope = hydro::van_leer((v[at] - v[lo]) / (x - coordinate(m, axis, d - 1)),
+                                           (v[hi] - v[at]) / (coordinate(m, axis, d + 1) - x));
+      value += slope * offset;
+    }
+  }
+  return value;
+}
+
+}  // namespace
+
+void node_masses(const State2d& s, std::vector<double>& mass) {
+  const RzMesh& m = s.mesh;
+  std::fill(mass.begin(), mass.end(), 0.0);
+  for (int j = 0; j < m.nz; ++j)
+    for (int i = 0; i < m.nr; ++i) {
+      const int c = m.cell(i, j);
+      double cm = 0.0;
+      for (const auto& f : s.mats) cm += f.mass[c];
+      const double quarter = 0.25 * cm;
+      mass[m.node(i, j)] += quarter;
+      mass[m.node(i + 1, j)] += quarter;
+      mass[m.node(i, j + 1)] += quarter;
+      mass[m.node(i + 1, j + 1)] += quarter;
+    }
+}
+
+void begin_momentum(const State2d& s, Remap2dWork& w) {
+  node_masses(s, w.node_mass);
+  for (int n = 0; n < s.mesh.nodes(); ++n) {
+    const double M = w.node_mass[n];
+    w.pr[n] = M * s.ur[n];
+    w.pz[n] = M * s.uz[n];
+    w.node_ke[n] = 0.5 * M * (s.ur[n] * s.ur[n] + s.uz[n] * s.uz[n]);
+  }
+}
+
+void momentum_sweep(State2d& s, const Axis& axis, Remap2dWork& w, bool second_order) {
+  const RzMesh& m = s.mesh;
+  const int n = axis.length(), lines = axis.lines();
+  const std::vector<double>& dv = axis.along_r ? w.dv_r : w.dv_z;
+  const std::vector<double>& M = w.node_mass;
+  for (int q = 0; q <= lines; ++q) {  // node line q touches cell lines q - 1 and q
+    // the mass through the dual face p (between nodes p and p + 1), and its swept width
+    for (int p = 0; p < n; ++p) {
+      double phi = 0.0, shift = 0.0;
+      int faces = 0;
+      for (int line = q - 1; line <= q; ++line) {
+        if (line < 0 || line >= lines) continue;
+        for (int f = p; f <= p + 1; ++f) {
+          phi += 0.25 * w.face_mass[axis.face(line, f)];
+          double wf = 0.0;
+          face_shift(m, axis, line, f, dv[axis.face(line, f)], wf);
+          shift += wf;
+          ++faces;
+        }
+      }
+      if (phi == 0.0) continue;
+      const double swept = std::abs(shift / faces);
+      const double ur = face_value(m, axis, M, s.ur, q, p, phi, swept, second_order);
+      const double uz = face_value(m, axis, M, s.uz, q, p, phi, swept, second_order);
+      const double ke = 0.5 * phi * (ur * ur + uz * uz);
+      const int a = node_of(m, axis, q, p), b = node_of(m, axis, q, p + 1);
+      w.pr[a] -= phi * ur;
+      w.pz[a] -= phi * uz;
+      w.node_ke[a] -= ke;
+      w.pr[b] += phi * ur;
+      w.pz[b] += phi * uz;
+      w.node_ke[b] += ke;
+    }
+    // the mesh's edges: half of the two edge faces' mass, the edge node's velocity
+    for (const int p : {0, n}) {
+      double phi = 0.0;  // towards +
+      for (int line = q - 1; line <= q; ++line)
+        if (line >= 0 && line < lines) phi += 0.5 * w.face_mass[axis.face(line, p)];
+      if (phi == 0.0) continue;
+      const int a = node_of(m, axis, q, p);
+      const double sign = p == 0 ? 1.0 : -1.0;  // + into the mesh
+      const double ke = 0.5 * std::abs(phi) * (s.ur[a] * s.ur[a] + s.uz[a] * s.uz[a]);
+      w.pr[a] += sign * phi * s.ur[a];
+      w.pz[a] += sign * phi * s.uz[a];
+      if (sign * phi > 0.0) {
+        w.node_ke[a] += ke;
+        s.balance.energy_in += ke;
+      } else {
+        w.node_ke[a] -= ke;
+        s.balance.energy_out += ke;
+      }
+    }
+  }
+  node_masses(s, w.node_mass);
+  for (int k = 0; k < m.nodes(); ++k) {
+    const double mass = w.node_mass[k];
+    s.ur[k] = mass > 0.0 ? w.pr[k] / mass : 0.0;
+    s.uz[k] = mass > 0.0 ? w.pz[k] / mass : 0.0;
+  }
+}
+
+}  // namespace ver::hydro2d
