@@ -3,7 +3,8 @@
 // a uniform velocity stays uniform with no loss; momentum (both components in planar
 // geometry, the axial one in r-z, where radial momentum is not conserved) is conserved to
 // round-off; internal + kinetic energy is conserved to round-off with the correction on, and
-// without it the energy missing is the counted loss.
+// without it the energy missing is the counted loss; no node's loss is negative (donor cell by
+// construction, second order by the safeguard).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -133,6 +134,9 @@ TEST(Hydro2dRemapMomentum, MomentumAndTotalEnergyAreConserved) {
       const double e0 = before.internal + before.kinetic, e1 = after.internal + after.kinetic;
       const double loss = s.balance.remap_ke_loss;
       EXPECT_GT(loss, 1e-6 * before.kinetic);  // the noise is dissipated
+      // the safeguard: no node gains kinetic energy (some dual faces fall back to donor cell)
+      EXPECT_GE(report.most_negative_loss, -1e-15 * before.kinetic);
+      EXPECT_GT(report.first_order_faces, 0);
       if (debar) {
         EXPECT_NEAR(e1, e0, 1e-14 * e0);
         EXPECT_NEAR(s.balance.remap_ke_returned, loss, 1e-12 * loss);
@@ -141,10 +145,10 @@ TEST(Hydro2dRemapMomentum, MomentumAndTotalEnergyAreConserved) {
         EXPECT_EQ(s.balance.remap_ke_returned, 0.0);
       }
       std::printf(
-          "[ ] %s, debar %s: kinetic energy lost %.3e of %.3e, most negative node loss "
-          "%.3e\n",
+          "[ ] %s, debar %s: kinetic energy lost %.4e of %.4e, most negative node loss "
+          "%.3e, %ld dual faces set to donor cell\n",
           g == Geometry::kPlanar ? "planar" : "axisymmetric", debar ? "on" : "off", loss,
-          before.kinetic, report.most_negative_loss);
+          before.kinetic, report.most_negative_loss, report.first_order_faces);
     }
 }
 

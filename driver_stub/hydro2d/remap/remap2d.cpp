@@ -25,6 +25,7 @@ Remap2dReport remap2d(State2d& s, const std::vector<hydro::Material>& materials,
     momentum_sweep(s, axis, w, options.momentum_second_order);
   }
   report.most_negative_loss = return_kinetic_energy(s, w, options.debar);
+  report.first_order_faces = w.first_order_faces;
   for (int j = 0; j <= m.nz; ++j)
     for (int i = 0; i <= m.nr; ++i) {
       s.r[m.node(i, j)] = m.r[i];

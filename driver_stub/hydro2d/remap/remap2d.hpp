@@ -30,6 +30,7 @@ struct Remap2dReport {
   int cut_iterations_max = 0;       // the most one took
   long cut_failures = 0;            // solves that did not converge (their best estimate is used)
   double most_negative_loss = 0.0;  // the most negative kinetic-energy loss of a node, erg
+  long first_order_faces = 0;       // dual faces the momentum safeguard set to donor cell
 };
 
 /// Remaps s (nodes at their Lagrangian positions, the fields of the moved cells: the contract

@@ -74,46 +74,93 @@ void momentum_sweep(State2d& s, const Axis& axis, Remap2dWork& w, bool second_or
   const int n = axis.length(), lines = axis.lines();
   const std::vector<double>& dv = axis.along_r ? w.dv_r : w.dv_z;
   const std::vector<double>& M = w.node_mass;
+  std::vector<double>&phi = w.line_phi, &vr = w.line_ur, &vz = w.line_uz;
+  std::vector<char>& first = w.line_first;
   for (int q = 0; q <= lines; ++q) {  // node line q touches cell lines q - 1 and q
-    // the mass through the dual face p (between nodes p and p + 1), and its swept width
+    // the mass through the dual face p (between nodes p and p + 1) and the velocity it
+    // carries; the mesh's edges: half of the two edge faces' mass (towards +), the edge
+    // node's velocity
     for (int p = 0; p < n; ++p) {
-      double phi = 0.0, shift = 0.0;
+      double shift = 0.0;
       int faces = 0;
+      phi[p] = 0.0;
       for (int line = q - 1; line <= q; ++line) {
         if (line < 0 || line >= lines) continue;
         for (int f = p; f <= p + 1; ++f) {
-          phi += 0.25 * w.face_mass[axis.face(line, f)];
+          phi[p] += 0.25 * w.face_mass[axis.face(line, f)];
           double wf = 0.0;
           face_shift(m, axis, line, f, dv[axis.face(line, f)], wf);
           shift += wf;
           ++faces;
         }
       }
-      if (phi == 0.0) continue;
+      first[p] = !second_order;
       const double swept = std::abs(shift / faces);
-      const double ur = face_value(m, axis, M, s.ur, q, p, phi, swept, second_order);
-      const double uz = face_value(m, axis, M, s.uz, q, p, phi, swept, second_order);
-      const double ke = 0.5 * phi * (ur * ur + uz * uz);
+      vr[p] = face_value(m, axis, M, s.ur, q, p, phi[p], swept, second_order);
+      vz[p] = face_value(m, axis, M, s.uz, q, p, phi[p], swept, second_order);
+    }
+    double edge[2] = {0.0, 0.0};
+    for (int line = q - 1; line <= q; ++line)
+      if (line >= 0 && line < lines) {
+        edge[0] += 0.5 * w.face_mass[axis.face(line, 0)];
+        edge[1] += 0.5 * w.face_mass[axis.face(line, n)];
+      }
+    // the safeguard: a node whose loss in this sweep would be negative (the limited values
+    // steepen the velocity there) gets the donor's velocity on its two dual faces, until no
+    // node gains kinetic energy (donor-cell values cannot: remap_energy2d.hpp)
+    for (int pass = 0; pass <= n + 1; ++pass) {
+      bool changed = false;
+      for (int p = 0; p <= n; ++p) {
+        const int a = node_of(m, axis, q, p);
+        const double ur = s.ur[a], uz = s.uz[a];
+        double mass = M[a], pr = M[a] * ur, pz = M[a] * uz, ke = 0.5 * M[a] * (ur * ur + uz * uz);
+        double scale = ke;
+        auto carry = [&](double f, double v_r, double v_z) {  // f > 0 into the node
+          mass += f;
+          pr += f * v_r;
+          pz += f * v_z;
+          const double k = 0.5 * f * (v_r * v_r + v_z * v_z);
+          ke += k;
+          scale += std::abs(k);
+        };
+        if (p > 0) carry(phi[p - 1], vr[p - 1], vz[p - 1]);
+        if (p < n) carry(-phi[p], vr[p], vz[p]);
+        if (p == 0) carry(edge[0], ur, uz);
+        if (p == n) carry(-edge[1], ur, uz);
+        if (!(mass > 0.0)) continue;
+        const double loss = ke - 0.5 * (pr * pr + pz * pz) / mass;
+        if (loss >= -1e-13 * scale) continue;
+        for (const int f : {p - 1, p}) {
+          if (f < 0 || f >= n || first[f]) continue;
+          const int d = node_of(m, axis, q, phi[f] > 0.0 ? f : f + 1);
+          vr[f] = s.ur[d];
+          vz[f] = s.uz[d];
+          first[f] = 1;
+          changed = true;
+          ++w.first_order_faces;
+        }
+      }
+      if (!changed) break;
+    }
+    for (int p = 0; p < n; ++p) {
+      if (phi[p] == 0.0) continue;
+      const double ke = 0.5 * phi[p] * (vr[p] * vr[p] + vz[p] * vz[p]);
       const int a = node_of(m, axis, q, p), b = node_of(m, axis, q, p + 1);
-      w.pr[a] -= phi * ur;
-      w.pz[a] -= phi * uz;
+      w.pr[a] -= phi[p] * vr[p];
+      w.pz[a] -= phi[p] * vz[p];
       w.node_ke[a] -= ke;
-      w.pr[b] += phi * ur;
-      w.pz[b] += phi * uz;
+      w.pr[b] += phi[p] * vr[p];
+      w.pz[b] += phi[p] * vz[p];
       w.node_ke[b] += ke;
     }
-    // the mesh's edges: half of the two edge faces' mass, the edge node's velocity
-    for (const int p : {0, n}) {
-      double phi = 0.0;  // towards +
-      for (int line = q - 1; line <= q; ++line)
-        if (line >= 0 && line < lines) phi += 0.5 * w.face_mass[axis.face(line, p)];
-      if (phi == 0.0) continue;
-      const int a = node_of(m, axis, q, p);
-      const double sign = p == 0 ? 1.0 : -1.0;  // + into the mesh
-      const double ke = 0.5 * std::abs(phi) * (s.ur[a] * s.ur[a] + s.uz[a] * s.uz[a]);
-      w.pr[a] += sign * phi * s.ur[a];
-      w.pz[a] += sign * phi * s.uz[a];
-      if (sign * phi > 0.0) {
+    for (const int side : {0, 1}) {
+      const double f = side == 0 ? edge[0] : -edge[1];  // + into the mesh
+      if (f == 0.0) continue;
+      const int a = node_of(m, axis, q, side == 0 ? 0 : n);
+      const double ke = 0.5 * std::abs(f) * (s.ur[a] * s.ur[a] + s.uz[a] * s.uz[a]);
+      w.pr[a] += f * s.ur[a];
+      w.pz[a] += f * s.uz[a];
+      if (f > 0.0) {
         w.node_ke[a] += ke;
         s.balance.energy_in += ke;
       } else {

@@ -16,6 +16,9 @@ Remap2dWork::Remap2dWork(const State2d& s, const std::vector<hydro::Material>& m
   face_mass.assign(faces, 0.0);
   for (auto* a : {&node_mass, &pr, &pz, &node_ke})
     a->assign(static_cast<std::size_t>(m.nodes()), 0.0);
+  const auto longest = static_cast<std::size_t>(std::max(m.nr, m.nz) + 1);
+  for (auto* a : {&line_phi, &line_ur, &line_uz}) a->assign(longest, 0.0);
+  line_first.assign(longest, 0);
   mats.resize(materials.size());
   for (std::size_t k = 0; k < materials.size(); ++k) {
     const auto nx = static_cast<std::size_t>(materials[k].nxv());

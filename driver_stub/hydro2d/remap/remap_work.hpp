@@ -33,6 +33,9 @@ struct Remap2dWork {
   std::vector<MaterialSums> mats;
   // the node momentum (remap_momentum2d.hpp): masses, momenta and the kinetic-energy sums
   std::vector<double> node_mass, pr, pz, node_ke;
+  std::vector<double> line_phi, line_ur, line_uz;  // per dual face of one node line
+  std::vector<char> line_first;                    // the face carries the donor's velocity
+  long first_order_faces = 0;                      // faces the safeguard set to donor cell
   Remap2dWork(const State2d& s, const std::vector<hydro::Material>& materials);
 };
 
