@@ -27,7 +27,7 @@ struct Totals {
 Totals totals(const State2d& s) {
   Totals out;
   std::vector<double> M(s.mesh.nodes());
-  ver::hydro2d::node_masses(s, M);
+  ver::hydro2d::remap_node_masses(s, M);
   for (int n = 0; n < s.mesh.nodes(); ++n) {
     out.pr += M[n] * s.ur[n];
     out.pz += M[n] * s.uz[n];
@@ -84,6 +84,24 @@ State2d random_state(Geometry g, unsigned seed, double noise) {
       }
     }
   return s;
+}
+
+TEST(Hydro2dRemapMomentum, CornerSharesAreTheLagrangianStepsWeights) {
+  // (2 r_n + r_o) / (6 (r_i + r_{i+1})): 1/6 and 1/3 on the axis, 1/4 far from it and in
+  // planar geometry; two corners on each side add up to the cell
+  const auto axi =
+      ver::hydro2d::make_uniform_mesh(Geometry::kAxisymmetric, 0.0, 1.0, 4, 0.0, 1.0, 1);
+  EXPECT_DOUBLE_EQ(ver::hydro2d::corner_share(axi, 0, false), 1.0 / 6.0);
+  EXPECT_DOUBLE_EQ(ver::hydro2d::corner_share(axi, 0, true), 1.0 / 3.0);
+  for (int i = 0; i < 4; ++i)
+    EXPECT_NEAR(2.0 * (ver::hydro2d::corner_share(axi, i, false) +
+                       ver::hydro2d::corner_share(axi, i, true)),
+                1.0, 1e-15);
+  const auto far =
+      ver::hydro2d::make_uniform_mesh(Geometry::kAxisymmetric, 1e6, 1e6 + 1.0, 1, 0.0, 1.0, 1);
+  EXPECT_NEAR(ver::hydro2d::corner_share(far, 0, false), 0.25, 1e-6);
+  const auto planar = ver::hydro2d::make_uniform_mesh(Geometry::kPlanar, 0.0, 1.0, 2, 0.0, 1.0, 1);
+  EXPECT_EQ(ver::hydro2d::corner_share(planar, 0, false), 0.25);
 }
 
 TEST(Hydro2dRemapMomentum, UniformVelocityStaysUniformWithoutLoss) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "driver_stub/hydro2d/remap/remap_momentum2d.hpp"
+
 namespace ver::hydro2d {
 
 double return_kinetic_energy(State2d& s, Remap2dWork& w, bool debar) {
@@ -27,10 +29,12 @@ double return_kinetic_energy(State2d& s, Remap2dWork& w, bool debar) {
       double cm = 0.0;
       for (const auto& f : s.mats) cm += f.mass[c];
       if (!(cm > 0.0)) continue;
-      double share = 0.0;  // sum over the cell's nodes of loss / M (the cell has M > 0 there)
-      for (const int n : {m.node(i, j), m.node(i + 1, j), m.node(i, j + 1), m.node(i + 1, j + 1)})
-        share += loss[n] / M[n];
-      const double heat = 0.25 * cm * share;
+      // the cell's share of each of its nodes' mass: its share of their losses
+      const double left = corner_share(m, i, false), right = corner_share(m, i, true);
+      const double heat = cm * (left * (loss[m.node(i, j)] / M[m.node(i, j)] +
+                                        loss[m.node(i, j + 1)] / M[m.node(i, j + 1)]) +
+                                right * (loss[m.node(i + 1, j)] / M[m.node(i + 1, j)] +
+                                         loss[m.node(i + 1, j + 1)] / M[m.node(i + 1, j + 1)]));
       if (heat == 0.0) continue;
       for (auto& f : s.mats)
         if (f.mass[c] > 0.0) f.e[c] += heat / cm;

@@ -2,10 +2,10 @@
 // the kinetic energy before the remap plus what the fluxes of both sweeps carried in
 // (0.5 Phi u_face^2) less what they carried out, minus 0.5 M u^2 after it, is what the
 // momentum remap dissipated there; it goes back into the internal energy of the node's cells
-// by their shares of the node's mass (a quarter of each cell's), and within a cell to its
-// materials by mass (the same specific energy to each). In axisymmetric geometry the radial
-// velocity of the nodes on the axis is set to 0 first (symmetry; radial momentum is not
-// conserved in r-z), and that kinetic energy is part of the loss.
+// by their shares of the node's mass (the corner shares of remap_momentum2d.hpp), and within
+// a cell to its materials by mass (the same specific energy to each). In axisymmetric
+// geometry the radial velocity of the nodes on the axis is set to 0 first (symmetry; radial
+// momentum is not conserved in r-z), and that kinetic energy is part of the loss.
 #pragma once
 
 #include "driver_stub/hydro2d/remap/remap_work.hpp"

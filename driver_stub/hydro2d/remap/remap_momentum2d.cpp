@@ -41,9 +41,28 @@ double face_value(const RzMesh& m, const Axis& axis, const std::vector<double>& 
   return value;
 }
 
+/// z sweep: the share of node column q's nodes in the cells of cell column c (q - 1 or q).
+double column_share(const RzMesh& m, int q, int c) {
+  return corner_share(m, c, c != q);
+}
+
+/// The weight of cell face f (p or p + 1) of cell line `line` in the mass through dual face p
+/// of node line q, so that the nodes' mass changes are their shares of their cells'.
+double dual_weight(const RzMesh& m, const Axis& axis, int q, int line, int p, int f) {
+  if (!axis.along_r) return column_share(m, q, line);
+  return f == p ? corner_share(m, p, true) : corner_share(m, p, false);
+}
+
 }  // namespace
 
-void node_masses(const State2d& s, std::vector<double>& mass) {
+double corner_share(const RzMesh& mesh, int i, bool right) {
+  if (mesh.geometry == Geometry::kPlanar) return 0.25;
+  const double ra = mesh.r[i], rb = mesh.r[i + 1];
+  const double rn = right ? rb : ra, ro = right ? ra : rb;
+  return (2.0 * rn + ro) / (6.0 * (ra + rb));
+}
+
+void remap_node_masses(const State2d& s, std::vector<double>& mass) {
   const RzMesh& m = s.mesh;
   std::fill(mass.begin(), mass.end(), 0.0);
   for (int j = 0; j < m.nz; ++j)
@@ -51,16 +70,16 @@ void node_masses(const State2d& s, std::vector<double>& mass) {
       const int c = m.cell(i, j);
       double cm = 0.0;
       for (const auto& f : s.mats) cm += f.mass[c];
-      const double quarter = 0.25 * cm;
-      mass[m.node(i, j)] += quarter;
-      mass[m.node(i + 1, j)] += quarter;
-      mass[m.node(i, j + 1)] += quarter;
-      mass[m.node(i + 1, j + 1)] += quarter;
+      const double left = cm * corner_share(m, i, false), right = cm * corner_share(m, i, true);
+      mass[m.node(i, j)] += left;
+      mass[m.node(i + 1, j)] += right;
+      mass[m.node(i, j + 1)] += left;
+      mass[m.node(i + 1, j + 1)] += right;
     }
 }
 
 void begin_momentum(const State2d& s, Remap2dWork& w) {
-  node_masses(s, w.node_mass);
+  remap_node_masses(s, w.node_mass);
   for (int n = 0; n < s.mesh.nodes(); ++n) {
     const double M = w.node_mass[n];
     w.pr[n] = M * s.ur[n];
@@ -87,7 +106,7 @@ void momentum_sweep(State2d& s, const Axis& axis, Remap2dWork& w, bool second_or
       for (int line = q - 1; line <= q; ++line) {
         if (line < 0 || line >= lines) continue;
         for (int f = p; f <= p + 1; ++f) {
-          phi[p] += 0.25 * w.face_mass[axis.face(line, f)];
+          phi[p] += dual_weight(m, axis, q, line, p, f) * w.face_mass[axis.face(line, f)];
           double wf = 0.0;
           face_shift(m, axis, line, f, dv[axis.face(line, f)], wf);
           shift += wf;
@@ -102,8 +121,9 @@ void momentum_sweep(State2d& s, const Axis& axis, Remap2dWork& w, bool second_or
     double edge[2] = {0.0, 0.0};
     for (int line = q - 1; line <= q; ++line)
       if (line >= 0 && line < lines) {
-        edge[0] += 0.5 * w.face_mass[axis.face(line, 0)];
-        edge[1] += 0.5 * w.face_mass[axis.face(line, n)];
+        const double share = axis.along_r ? 0.5 : 2.0 * column_share(m, q, line);
+        edge[0] += share * w.face_mass[axis.face(line, 0)];
+        edge[1] += share * w.face_mass[axis.face(line, n)];
       }
     // the safeguard: a node whose loss in this sweep would be negative (the limited values
     // steepen the velocity there) gets the donor's velocity on its two dual faces, until no
@@ -169,7 +189,7 @@ void momentum_sweep(State2d& s, const Axis& axis, Remap2dWork& w, bool second_or
       }
     }
   }
-  node_masses(s, w.node_mass);
+  remap_node_masses(s, w.node_mass);
   for (int k = 0; k < m.nodes(); ++k) {
     const double mass = w.node_mass[k];
     s.ur[k] = mass > 0.0 ? w.pr[k] / mass : 0.0;
