@@ -12,6 +12,16 @@ namespace ver::hydro2d {
 Remap2dReport remap2d(State2d& s, const std::vector<hydro::Material>& materials,
                       const Remap2dOptions& options) {
   Remap2dReport report;
+  for (const hydro::BoundarySide& side : options.edges) {
+    if (side.kind != hydro::BoundaryKind::kInflow) continue;
+    const bool known = side.material >= 0 && side.material < static_cast<int>(materials.size());
+    if (!known || static_cast<int>(side.xv.size()) != materials[side.material].nxv() ||
+        !(side.rho > 0.0)) {
+      report.failure.failed = true;
+      report.failure.reason = "an inflow edge of the remap without its material's state";
+      return report;
+    }
+  }
   Remap2dWork w(s, materials);
   swept_volumes(s, w);
   begin_momentum(s, w);
@@ -20,9 +30,9 @@ Remap2dReport remap2d(State2d& s, const std::vector<hydro::Material>& materials,
   const bool r_first = s.cycle % 2 == 0;
   for (int pass = 0; pass < 2; ++pass) {
     const Axis axis{(pass == 0) == r_first, m.nr, m.nz};
-    if (!partition_sweep(s, axis, w, report)) return report;
-    material_sweep(s, materials, axis, w, pass == 1, options.vf_min);
-    momentum_sweep(s, axis, w, options.momentum_second_order);
+    if (!partition_sweep(s, axis, options, w, report)) return report;
+    material_sweep(s, materials, axis, options, w, pass == 1);
+    momentum_sweep(s, axis, options, w);
   }
   report.most_negative_loss = return_kinetic_energy(s, w, options.debar);
   report.first_order_faces = w.first_order_faces;

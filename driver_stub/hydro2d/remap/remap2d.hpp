@@ -8,6 +8,7 @@
 // momentum remap removes to the internal energy.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "driver_stub/hydro/cycle/hydro.hpp"
@@ -21,7 +22,18 @@ struct Remap2dOptions {
   // node velocities carried van Leer limited (second order); false: the upwind node's
   // (donor cell), whose loss is >= 0 at every node (remap_energy2d.hpp)
   bool momentum_second_order = true;
+  // what the exterior of each edge (0: r = r0, 1: r = r1, 2: z = z0, 3: z = z1) brings in
+  // through a face whose swept volume points into the mesh: kFree void; kInflow its material
+  // at (rho, e, no deviator, xv) with the velocity u_ext normal to the edge (positive along
+  // +r or +z; the tangential one the edge node's); kWall and kTransmissive the edge cell's
+  // content and the edge node's velocity (as in 1D)
+  std::array<hydro::BoundarySide, 4> edges{};
 };
+
+/// The edge of the sweep's face p (0 or length) of a line: 0..3 as in Remap2dOptions::edges.
+inline int edge_index(bool along_r, int p) {
+  return (along_r ? 0 : 2) + (p == 0 ? 0 : 1);
+}
 
 /// What a remap did: a failure (the cycle is then cut), and the interface solves' statistics.
 struct Remap2dReport {

@@ -88,7 +88,8 @@ void begin_momentum(const State2d& s, Remap2dWork& w) {
   }
 }
 
-void momentum_sweep(State2d& s, const Axis& axis, Remap2dWork& w, bool second_order) {
+void momentum_sweep(State2d& s, const Axis& axis, const Remap2dOptions& options, Remap2dWork& w) {
+  const bool second_order = options.momentum_second_order;
   const RzMesh& m = s.mesh;
   const int n = axis.length(), lines = axis.lines();
   const std::vector<double>& dv = axis.along_r ? w.dv_r : w.dv_z;
@@ -125,6 +126,17 @@ void momentum_sweep(State2d& s, const Axis& axis, Remap2dWork& w, bool second_or
         edge[0] += share * w.face_mass[axis.face(line, 0)];
         edge[1] += share * w.face_mass[axis.face(line, n)];
       }
+    // the velocity an edge's flux carries: an inflow's normal velocity with the edge node's
+    // tangential one, or the edge node's
+    double edge_ur[2], edge_uz[2];
+    for (const int side : {0, 1}) {
+      const int a = node_of(m, axis, q, side == 0 ? 0 : n);
+      const double into = side == 0 ? edge[0] : -edge[1];
+      const hydro::BoundarySide& ext = options.edges[edge_index(axis.along_r, side == 0 ? 0 : n)];
+      const bool inflow = into > 0.0 && ext.kind == hydro::BoundaryKind::kInflow;
+      edge_ur[side] = inflow && axis.along_r ? ext.u_ext : s.ur[a];  // tangential: the node's
+      edge_uz[side] = inflow && !axis.along_r ? ext.u_ext : s.uz[a];
+    }
     // the safeguard: a node whose loss in this sweep would be negative (the limited values
     // steepen the velocity there) gets the donor's velocity on its two dual faces, until no
     // node gains kinetic energy (donor-cell values cannot: remap_energy2d.hpp)
@@ -145,8 +157,8 @@ void momentum_sweep(State2d& s, const Axis& axis, Remap2dWork& w, bool second_or
         };
         if (p > 0) carry(phi[p - 1], vr[p - 1], vz[p - 1]);
         if (p < n) carry(-phi[p], vr[p], vz[p]);
-        if (p == 0) carry(edge[0], ur, uz);
-        if (p == n) carry(-edge[1], ur, uz);
+        if (p == 0) carry(edge[0], edge_ur[0], edge_uz[0]);
+        if (p == n) carry(-edge[1], edge_ur[1], edge_uz[1]);
         if (!(mass > 0.0)) continue;
         const double loss = ke - 0.5 * (pr * pr + pz * pz) / mass;
         if (loss >= -1e-13 * scale) continue;
@@ -177,9 +189,10 @@ void momentum_sweep(State2d& s, const Axis& axis, Remap2dWork& w, bool second_or
       const double f = side == 0 ? edge[0] : -edge[1];  // + into the mesh
       if (f == 0.0) continue;
       const int a = node_of(m, axis, q, side == 0 ? 0 : n);
-      const double ke = 0.5 * std::abs(f) * (s.ur[a] * s.ur[a] + s.uz[a] * s.uz[a]);
-      w.pr[a] += f * s.ur[a];
-      w.pz[a] += f * s.uz[a];
+      const double ur = edge_ur[side], uz = edge_uz[side];
+      const double ke = 0.5 * std::abs(f) * (ur * ur + uz * uz);
+      w.pr[a] += f * ur;
+      w.pz[a] += f * uz;
       if (f > 0.0) {
         w.node_ke[a] += ke;
         s.balance.energy_in += ke;

@@ -11,6 +11,7 @@
 // the new cell masses: momentum is conserved exactly.
 #pragma once
 
+#include "driver_stub/hydro2d/remap/remap2d.hpp"
 #include "driver_stub/hydro2d/remap/remap_work.hpp"
 
 namespace ver::hydro2d {
@@ -26,9 +27,10 @@ void remap_node_masses(const State2d& s, std::vector<double>& mass);
 void begin_momentum(const State2d& s, Remap2dWork& w);
 
 /// After a sweep's material fluxes (w.face_mass): moves momentum and the kinetic energy the
-/// fluxes carry (0.5 Phi u_face^2) between the nodes, counts what leaves through the mesh's
-/// edges in the balance, then sets the node masses from the new cell masses and
+/// fluxes carry (0.5 Phi u_face^2) between the nodes, counts what enters (an inflow's
+/// velocity, or the edge node's) and leaves (the edge node's) through the mesh's edges in the
+/// balance, then sets the node masses from the new cell masses and
 /// u = momentum / mass (0 on a node without mass).
-void momentum_sweep(State2d& s, const Axis& axis, Remap2dWork& w, bool second_order);
+void momentum_sweep(State2d& s, const Axis& axis, const Remap2dOptions& options, Remap2dWork& w);
 
 }  // namespace ver::hydro2d

@@ -17,6 +17,7 @@ constexpr double kPure = 1.0 - 1e-9;
 struct Donor {
   int cell = -1, lo = -1, hi = -1;  // the donor and its neighbours along the line
   bool second = false;              // linear reconstruction allowed
+  bool exterior = false;            // the flux comes from outside the mesh
   double offset = 0.0;              // the strip's centre - the donor rectangle's centre
   double dl = 1.0, dr = 1.0;        // distances to the neighbouring centres
 };
@@ -32,6 +33,11 @@ Donor donor_of(const State2d& s, const Remap2dWork& w, const hydro::MaterialFiel
   const RzMesh& m = s.mesh;
   const int n = axis.length();
   const int p = fv > 0.0 ? face - 1 : face;
+  if (p < 0 || p >= n) {  // the exterior: the edge cell (transmissive, wall) or an inflow
+    d.cell = axis.cell(line, p < 0 ? 0 : n - 1);
+    d.exterior = true;
+    return d;
+  }
   d.cell = axis.cell(line, p);
   if (p < 1 || p > n - 2) return d;
   d.lo = axis.cell(line, p - 1);
@@ -69,8 +75,8 @@ void flow(std::vector<double>& acc, const Axis& axis, int line, int p, int strid
   if (p < axis.length()) acc[static_cast<std::size_t>(stride) * axis.cell(line, p) + k] += q;
 }
 
-void fluxes(State2d& s, const hydro::Material& mat, hydro::MaterialField& f, MaterialSums& w_k,
-            const Axis& axis, Remap2dWork& w) {
+void fluxes(State2d& s, int k_mat, const hydro::Material& mat, hydro::MaterialField& f,
+            MaterialSums& w_k, const Axis& axis, const Remap2dOptions& options, Remap2dWork& w) {
   const int nx = mat.nxv(), n = axis.length();
   for (int c = 0; c < s.mesh.cells(); ++c) {
     w_k.vol[c] = f.vol[c];
@@ -89,19 +95,33 @@ void fluxes(State2d& s, const hydro::Material& mat, hydro::MaterialField& f, Mat
       const double fv = w_k.face_vol[face];
       if (fv == 0.0) continue;
       const Donor d = donor_of(s, w, f, axis, line, p, fv);
-      const double rho = value(d, f.rho.data(), 1, 0), e = value(d, f.e.data(), 1, 0);
+      const hydro::BoundarySide& side = options.edges[edge_index(axis.along_r, p)];
+      const bool inflow = d.exterior && side.kind == hydro::BoundaryKind::kInflow;
+      if (inflow && side.material != k_mat) continue;  // partition_sweep gives it nothing
+      const double rho = inflow ? side.rho : value(d, f.rho.data(), 1, 0);
+      const double e = inflow ? side.e : value(d, f.e.data(), 1, 0);
       const double mflux = rho * fv;
       flow(w_k.vol, axis, line, p, 1, 0, fv);
       flow(w_k.mass, axis, line, p, 1, 0, mflux);
       flow(w_k.e, axis, line, p, 1, 0, mflux * e);
       w.face_mass[face] += mflux;
-      for (int k = 0; k < 6; ++k) flow(w_k.s, axis, line, p, 6, k, value(d, f.s.data(), 6, k) * fv);
-      for (int r = 0; r < nx; ++r)
+      for (int k = 0; k < 6; ++k) {
+        const double sv = inflow ? 0.0 : value(d, f.s.data(), 6, k);
+        flow(w_k.s, axis, line, p, 6, k, sv * fv);
+      }
+      for (int r = 0; r < nx; ++r) {
+        const double xv = inflow ? side.xv[r] : value(d, f.xv.data(), nx, r);
         flow(w_k.xv, axis, line, p, nx, r,
-             value(d, f.xv.data(), nx, r) * (mat.vars[r].advect == Advect::kVolume ? fv : mflux));
-      if (p == 0 || p == n) {  // leaves the mesh (partition_sweep brings nothing in)
-        s.balance.mass_out += std::abs(mflux);
-        s.balance.energy_out += std::abs(mflux) * e;
+             xv * (mat.vars[r].advect == Advect::kVolume ? fv : mflux));
+      }
+      if (p == 0 || p == n) {  // enters or leaves the mesh
+        if (d.exterior) {
+          s.balance.mass_in += std::abs(mflux);
+          s.balance.energy_in += std::abs(mflux) * e;
+        } else {
+          s.balance.mass_out += std::abs(mflux);
+          s.balance.energy_out += std::abs(mflux) * e;
+        }
       }
     }
 }
@@ -109,11 +129,12 @@ void fluxes(State2d& s, const hydro::Material& mat, hydro::MaterialField& f, Mat
 }  // namespace
 
 void material_sweep(State2d& s, const std::vector<hydro::Material>& materials, const Axis& axis,
-                    Remap2dWork& w, bool last, double vf_min) {
+                    const Remap2dOptions& options, Remap2dWork& w, bool last) {
+  const double vf_min = options.vf_min;
   const RzMesh& m = s.mesh;
   const int nm = static_cast<int>(materials.size());
   std::fill(w.face_mass.begin(), w.face_mass.end(), 0.0);
-  for (int k = 0; k < nm; ++k) fluxes(s, materials[k], s.mats[k], w.mats[k], axis, w);
+  for (int k = 0; k < nm; ++k) fluxes(s, k, materials[k], s.mats[k], w.mats[k], axis, options, w);
   const std::vector<double>& dv = axis.along_r ? w.dv_r : w.dv_z;
   for (int line = 0; line < axis.lines(); ++line)
     for (int p = 0; p < axis.length(); ++p) {

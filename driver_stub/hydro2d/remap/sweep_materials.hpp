@@ -6,15 +6,17 @@
 // material is not pure, or the mesh's edge), then written back as the cells' new state.
 #pragma once
 
+#include "driver_stub/hydro2d/remap/remap2d.hpp"
 #include "driver_stub/hydro2d/remap/remap_work.hpp"
 
 namespace ver::hydro2d {
 
 /// Applies the fluxes of w.mats[k].face_vol, fills w.face_mass (the total mass flux per face)
-/// and adds what leaves through the mesh's edges to the balance; then each cell takes its new
+/// and adds what enters (from the edges' exterior, Remap2dOptions::edges) and leaves through
+/// the mesh's edges to the balance; then each cell takes its new
 /// volume (the last sweep: the fixed one, volume fractions below vf_min removed and counted,
 /// round-off overfills and gaps below 1e-9 closed as in 1D) and w.v_cur follows.
 void material_sweep(State2d& s, const std::vector<hydro::Material>& materials, const Axis& axis,
-                    Remap2dWork& w, bool last, double vf_min);
+                    const Remap2dOptions& options, Remap2dWork& w, bool last);
 
 }  // namespace ver::hydro2d

@@ -77,7 +77,8 @@ void fail(Remap2dReport& report, int cell, std::string reason) {
 
 }  // namespace
 
-bool partition_sweep(const State2d& s, const Axis& axis, Remap2dWork& w, Remap2dReport& report) {
+bool partition_sweep(const State2d& s, const Axis& axis, const Remap2dOptions& options,
+                     Remap2dWork& w, Remap2dReport& report) {
   const RzMesh& m = s.mesh;
   const Geometry g = m.geometry;
   const int nm = static_cast<int>(s.mats.size());
@@ -169,6 +170,23 @@ bool partition_sweep(const State2d& s, const Axis& axis, Remap2dWork& w, Remap2d
         MaterialSums& sums = w.mats[comp[q]];
         sums.face_vol[fr] += right[q];
         sums.face_vol[fl] -= left[q];
+      }
+    }
+  // exterior donors: what an edge brings in
+  for (int line = 0; line < axis.lines(); ++line)
+    for (const int p : {0, axis.length()}) {
+      const int face = axis.face(line, p);
+      const double in = p == 0 ? dv[face] : -dv[face];
+      if (!(in > 0.0)) continue;
+      const hydro::BoundarySide& side = options.edges[edge_index(axis.along_r, p)];
+      const double sign = p == 0 ? 1.0 : -1.0;
+      if (side.kind == hydro::BoundaryKind::kInflow) {
+        w.mats[side.material].face_vol[face] += sign * in;
+      } else if (side.kind != hydro::BoundaryKind::kFree) {  // the edge cell's content
+        const int c = axis.cell(line, p == 0 ? 0 : axis.length() - 1);
+        for (int k = 0; k < nm; ++k)
+          if (s.mats[k].vol[c] > 0.0)
+            w.mats[k].face_vol[face] += sign * in * s.mats[k].vol[c] / w.v_cur[c];
       }
     }
   return true;

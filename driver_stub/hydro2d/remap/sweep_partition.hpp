@@ -12,10 +12,11 @@
 
 namespace ver::hydro2d {
 
-/// Fills every material's w.mats[k].face_vol for the sweep `axis` (faces of the mesh's edges
-/// receive nothing from outside: a free edge, void). False, with report.failure filled, when
+/// Fills every material's w.mats[k].face_vol for the sweep `axis`, the mesh's edges by their
+/// exterior (Remap2dOptions::edges). False, with report.failure filled, when
 /// a cell's fixed and shifted rectangles do not overlap, a face crosses the axis or a cell's
 /// outflow exceeds its content.
-bool partition_sweep(const State2d& s, const Axis& axis, Remap2dWork& w, Remap2dReport& report);
+bool partition_sweep(const State2d& s, const Axis& axis, const Remap2dOptions& options,
+                     Remap2dWork& w, Remap2dReport& report);
 
 }  // namespace ver::hydro2d
