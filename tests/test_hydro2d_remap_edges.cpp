@@ -5,6 +5,8 @@
 // outflow to round-off.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <random>
 
 #include "driver_stub/hydro2d/remap/remap_momentum2d.hpp"
@@ -156,6 +158,81 @@ TEST(Hydro2dRemapEdges, MovingEdgesBalanceMassAndEnergy) {
       for (int j = 0; j <= 10; ++j) EXPECT_EQ(s.ur[s.mesh.node(0, j)], 0.0);
     }
   }
+}
+
+TEST(Hydro2dRemapEdges, ImplosionOfTwoMaterialsTowardsTheAxisBalances) {
+  // u = (-0.5 r, 0.3 (z - 0.5)): compression towards the axis, expansion along it, mass
+  // entering through r = 1 and leaving through z = 0 and z = 1 (transmissive); a light core
+  // r < 0.45 in a dense shell, 20 cycles: mass and total energy balance with the edges' flows,
+  // volume fractions stay in [0, 1]
+  std::vector<ver::hydro::Material> materials(2);
+  const int n = 20;
+  State2d s = t::make_state(Geometry::kAxisymmetric, 0.0, 1.0, n, 0.0, 1.0, n, materials);
+  const std::vector<ver::hydro2d::Point> core{{-1.0, -1.0}, {0.45, -1.0}, {0.45, 2.0}, {-1.0, 2.0}};
+  std::vector<double> f(s.mesh.cells());
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      f[s.mesh.cell(i, j)] = t::shape_fraction(s.mesh, i, j, core, 0.0, 0.0);
+  t::fill_two(s, f, 1.0, 8.0);
+  ver::hydro2d::Remap2dOptions options;
+  for (auto& side : options.edges) side.kind = BoundaryKind::kTransmissive;
+  const double dt = 0.3 / n;
+  double worst_mass = 0.0, worst_energy = 0.0, f_max = 0.0;
+  long cuts = 0;
+  for (int cycle = 0; cycle < 20; ++cycle) {
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        const int k = s.mesh.node(i, j);
+        s.ur[k] = -0.5 * s.mesh.r[i];
+        s.uz[k] = 0.3 * (s.mesh.z[j] - 0.5);
+        s.r[k] = s.mesh.r[i] + s.ur[k] * dt;
+        s.z[k] = s.mesh.z[j] + s.uz[k] * dt;
+      }
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {  // each material keeps its fraction of the moved cell
+        const int c = s.mesh.cell(i, j);
+        const double ratio = ver::hydro2d::moved_cell_volume(s, i, j) / s.mesh.cell_volume(i, j);
+        for (auto& m : s.mats) {
+          if (!(m.vol[c] > 0.0)) continue;
+          m.vol[c] *= ratio;
+          m.rho[c] = m.mass[c] / m.vol[c];
+        }
+      }
+    const Sums before = sums(s);
+    const auto b0 = s.balance;
+    const auto report = ver::hydro2d::remap2d(s, materials, options);
+    ASSERT_FALSE(report.failure.failed) << report.failure.reason;
+    EXPECT_EQ(report.cut_failures, 0);
+    EXPECT_GE(report.most_negative_loss, -1e-15 * before.energy);
+    cuts += report.cuts;
+    const Sums after = sums(s);
+    const auto& b = s.balance;
+    const double in_m = b.mass_in - b0.mass_in, out_m = b.mass_out - b0.mass_out;
+    const double in_e = b.energy_in - b0.energy_in, out_e = b.energy_out - b0.energy_out;
+    const double removed_m = b.mass_removed - b0.mass_removed;
+    const double removed_e = b.energy_removed - b0.energy_removed;
+    worst_mass = std::max(
+        worst_mass, std::abs(after.mass - (before.mass + in_m - out_m - removed_m)) / before.mass);
+    worst_energy =
+        std::max(worst_energy, std::abs(after.energy - (before.energy + in_e - out_e - removed_e)) /
+                                   before.energy);
+    for (int c = 0; c < s.mesh.cells(); ++c) {
+      const double v = s.mesh.cell_volume(c % n, c / n);
+      const double filled = (s.mats[0].vol[c] + s.mats[1].vol[c]) / v;
+      f_max = std::max(f_max, filled);
+      EXPECT_GE(s.mats[0].vol[c], 0.0);
+      EXPECT_GE(s.mats[1].vol[c], 0.0);
+    }
+    ++s.cycle;
+  }
+  EXPECT_LT(worst_mass, 1e-14);
+  EXPECT_LT(worst_energy, 1e-14);
+  EXPECT_LT(f_max, 1.0 + 1e-12);
+  EXPECT_GT(cuts, 200);
+  std::printf(
+      "[ ] implosion, 20 cycles: %ld cuts, mass balance %.1e, energy balance %.1e per "
+      "cycle at most\n",
+      cuts, worst_mass, worst_energy);
 }
 
 }  // namespace
