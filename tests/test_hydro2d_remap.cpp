@@ -108,7 +108,7 @@ struct Translation {
 /// Translates a convex shape of material 0 in material 1 by (ur, uz) t_end at CFL 0.4.
 Translation translate(Geometry g, double r0, int cells,
                       const std::vector<ver::hydro2d::Point>& shape, double ur, double uz,
-                      double t_end) {
+                      double t_end, bool lvira) {
   auto materials = two_materials();
   State2d s = t::make_state(g, r0, r0 + 1.0, cells, 0.0, 1.0, cells, materials);
   std::vector<double> f(s.mesh.cells());
@@ -128,6 +128,7 @@ Translation translate(Geometry g, double r0, int cells,
     const double out_before = s.balance.mass_out;
     ver::hydro2d::Remap2dOptions options;
     options.vf_min = 0.0;  // no sliver removed: conservation to round-off
+    options.lvira = lvira;
     const auto report = ver::hydro2d::remap2d(s, materials, options);
     EXPECT_FALSE(report.failure.failed) << report.failure.reason;
     EXPECT_EQ(report.cut_failures, 0);
@@ -156,10 +157,10 @@ Translation translate(Geometry g, double r0, int cells,
 }
 
 void converges(Geometry g, double r0, const std::vector<ver::hydro2d::Point>& shape, double ur,
-               double uz, const char* name) {
+               double uz, const char* name, bool lvira = false, double factor = 0.9) {
   double previous = 0.0, coarsest = 0.0;
   for (const int cells : {20, 40, 80}) {
-    const Translation tr = translate(g, r0, cells, shape, ur, uz, 0.3);
+    const Translation tr = translate(g, r0, cells, shape, ur, uz, 0.3, lvira);
     const double order = previous > 0.0 ? std::log2(previous / tr.l1) : 0.0;
     std::printf(
         "[ ] %s, %d x %d cells: shape L1 %.4f (order %.2f), volume drift %.1e, mass "
@@ -172,11 +173,19 @@ void converges(Geometry g, double r0, const std::vector<ver::hydro2d::Point>& sh
     if (previous == 0.0) coarsest = tr.l1;
     previous = tr.l1;
   }
-  EXPECT_LT(previous, 0.9 * coarsest) << name << ": 80 x 80 against 20 x 20 cells";
+  EXPECT_LT(previous, factor * coarsest) << name << ": 80 x 80 against 20 x 20 cells";
 }
 
 TEST(Hydro2dRemap, DiskTranslatedDiagonallyInPlanarGeometry) {
   converges(Geometry::kPlanar, 0.0, t::disk(0.3, 0.3, 0.15), 1.0, 0.8, "planar disk, diagonal");
+}
+
+TEST(Hydro2dRemap, DiskTranslatedDiagonallyWithLviraNormals) {
+  // Youngs' normal is the diagonal disk's error (DiskTranslatedDiagonallyInPlanarGeometry):
+  // with LVIRA's the error falls at second order from 40 to 80 cells (about 8 s of CPU; the
+  // torus off the axis behaves alike: 0.0245, 0.0048, 0.0013, docs/host2d.md)
+  converges(Geometry::kPlanar, 0.0, t::disk(0.3, 0.3, 0.15), 1.0, 0.8, "planar disk, LVIRA", true,
+            0.25);
 }
 
 TEST(Hydro2dRemap, SquareTranslatedDiagonallyInPlanarGeometry) {

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <random>
 
+#include "driver_stub/hydro2d/remap/lvira.hpp"
 #include "driver_stub/hydro2d/remap/onion_skin.hpp"
 
 namespace {
@@ -205,6 +206,58 @@ TEST(Hydro2dYoungs, OnionSkinLayersAndTheirPartsOfAStrip) {
   ver::hydro2d::region_volumes(g, strip, r0, skew, out);
   EXPECT_NEAR(out[0] + out[1] + out[2], sring, 1e-14 * sring);
   for (double x : out) EXPECT_GE(x, 0.0);
+}
+
+TEST(Hydro2dYoungs, LviraRecoversStraightLinesInBothGeometries) {
+  // the 3 x 3 fractions of a straight line (exact r-z volumes): Youngs' normal is off by a few
+  // degrees, LVIRA's within 1e-5 rad, on the axis and off it
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * kPi), shift(-0.3, 0.3);
+  int worse = 0, trials = 0;
+  for (const auto g : {Geometry::kPlanar, Geometry::kAxisymmetric})
+    for (const double r_c : {0.0, 0.1, 3.0}) {  // the centre column's inner radius
+      const double dr = 0.1, dz = 0.08;
+      for (int trial = 0; trial < 20; ++trial) {
+        const double a = angle(rng), nr = std::cos(a), nz = std::sin(a);
+        // the line through the centre cell's middle, shifted by up to 0.3 cells
+        const Line line{nr, nz, shift(rng) * dr, 0.5 * dr, 0.5 * dz};
+        ver::hydro2d::Stencil st;
+        st.r_origin = r_c;
+        double f[3][3], rc[3], zc[3];
+        for (int k = 0; k < 3; ++k) {
+          st.r0[k] = (k - 1) * dr;
+          st.r1[k] = k * dr;
+          st.z0[k] = (k - 1) * dz;
+          st.z1[k] = k * dz;
+          rc[k] = r_c + (k - 0.5) * dr;
+          zc[k] = (k - 0.5) * dz;
+        }
+        const bool axis = g == Geometry::kAxisymmetric && r_c == 0.0;  // no column at r < 0
+        for (int b = 0; b < 3; ++b)
+          for (int c = 0; c < 3; ++c) {
+            st.used[b][c] = !(axis && c == 0);
+            const Polygon cell = ver::hydro2d::rectangle(st.r0[c], st.r1[c], st.z0[b], st.z1[b]);
+            const double v = ver::hydro2d::polygon_volume(g, cell, r_c);
+            st.f[b][c] = st.used[b][c] ? volume_below(g, cell, r_c, line) / v : 0.0;
+            f[b][c] = st.f[b][c];
+          }
+        if (axis)
+          for (auto& row : f) row[0] = row[1];  // the remap's clamped stencil on the axis
+        if (st.f[1][1] < 1e-6 || st.f[1][1] > 1.0 - 1e-6) continue;  // the line misses the cell
+        const Line youngs = ver::hydro2d::youngs_normal(f, rc, zc);
+        int iterations = 0;
+        const Line refined = ver::hydro2d::lvira_normal(g, st, youngs, iterations);
+        const double err_y = std::acos(std::min(1.0, youngs.nr * nr + youngs.nz * nz));
+        const double err_l = std::acos(std::min(1.0, refined.nr * nr + refined.nz * nz));
+        EXPECT_LT(err_l, 1e-5) << "geometry " << static_cast<int>(g) << " r " << r_c << " angle "
+                               << a << " Youngs off by " << err_y;
+        EXPECT_LE(iterations, ver::hydro2d::kLviraMaxIterations);
+        if (err_y > 1e-3) ++worse;
+        ++trials;
+      }
+    }
+  EXPECT_GT(trials, 60);
+  EXPECT_GT(worse, trials / 2);  // Youngs' normal is not exact for most of them
 }
 
 }  // namespace

@@ -22,6 +22,9 @@ struct Remap2dOptions {
   // node velocities carried van Leer limited (second order); false: the upwind node's
   // (donor cell), whose loss is >= 0 at every node (remap_energy2d.hpp)
   bool momentum_second_order = true;
+  // interface normals refined by LVIRA from Youngs' (lvira.hpp): exact for straight lines,
+  // about 10 times the cost of the mixed cells' reconstruction
+  bool lvira = false;
   // what the exterior of each edge (0: r = r0, 1: r = r1, 2: z = z0, 3: z = z1) brings in
   // through a face whose swept volume points into the mesh: kFree void; kInflow its material
   // at (rho, e, no deviator, xv) with the velocity u_ext normal to the edge (positive along
@@ -43,6 +46,8 @@ struct Remap2dReport {
   long cut_failures = 0;            // solves that did not converge (their best estimate is used)
   double most_negative_loss = 0.0;  // the most negative kinetic-energy loss of a node, erg
   long first_order_faces = 0;       // dual faces the momentum safeguard set to donor cell
+  int lvira_iterations_max = 0;     // the most one LVIRA search took (options.lvira)
+  long lvira_unconverged = 0;       // searches that ended at the cap
 };
 
 /// Remaps s (nodes at their Lagrangian positions, the fields of the moved cells: the contract

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "driver_stub/hydro2d/remap/lvira.hpp"
 #include "driver_stub/hydro2d/remap/onion_skin.hpp"
 
 namespace ver::hydro2d {
@@ -23,7 +24,8 @@ double fraction(const State2d& s, const Remap2dWork& w, int comp, int c) {
 
 /// Youngs' normal of component comp in cell (i, j): beyond the mesh's edges the edge cell's
 /// fraction (no gradient across an edge or the axis), at a mirrored centre.
-Line normal_of(const State2d& s, const Remap2dWork& w, int comp, int i, int j) {
+Line normal_of(const State2d& s, const Remap2dWork& w, int comp, int i, int j, bool lvira,
+               Remap2dReport& report) {
   const RzMesh& m = s.mesh;
   double f[3][3], rc[3], zc[3];
   int ic[3], jc[3];
@@ -36,7 +38,26 @@ Line normal_of(const State2d& s, const Remap2dWork& w, int comp, int i, int j) {
   }
   for (int b = 0; b < 3; ++b)
     for (int a = 0; a < 3; ++a) f[b][a] = fraction(s, w, comp, m.cell(ic[a], jc[b]));
-  return youngs_normal(f, rc, zc);
+  const Line youngs = youngs_normal(f, rc, zc);
+  if (!lvira) return youngs;
+  Stencil st;
+  st.r_origin = m.r[i];
+  for (int a = 0; a < 3; ++a) {
+    st.r0[a] = m.r[ic[a]] - m.r[i];
+    st.r1[a] = m.r[ic[a] + 1] - m.r[i];
+    st.z0[a] = m.z[jc[a]] - m.z[j];
+    st.z1[a] = m.z[jc[a] + 1] - m.z[j];
+  }
+  for (int b = 0; b < 3; ++b)
+    for (int a = 0; a < 3; ++a) {
+      st.f[b][a] = f[b][a];
+      st.used[b][a] = ic[a] == i - 1 + a && jc[b] == j - 1 + b;
+    }
+  int iterations = 0;
+  const Line refined = lvira_normal(s.mesh.geometry, st, youngs, iterations);
+  report.lvira_iterations_max = std::max(report.lvira_iterations_max, iterations);
+  if (iterations >= kLviraMaxIterations) ++report.lvira_unconverged;
+  return refined;
 }
 
 /// Scales a component's two strips to what it holds; the excess of each side goes to the
@@ -139,7 +160,7 @@ bool partition_sweep(const State2d& s, const Axis& axis, const Remap2dOptions& o
         const double v_rect = polygon_volume(g, rect, r0);
         for (int q = 0; q < count; ++q) {
           target[q] = avail[q] / content * v_rect;
-          if (q + 1 < count) normal[q] = normal_of(s, w, comp[q], i, j);
+          if (q + 1 < count) normal[q] = normal_of(s, w, comp[q], i, j, options.lvira, report);
         }
         const CellInterfaces cut = reconstruct(g, rect, r0, count, target, normal);
         report.cuts += count - 1;
