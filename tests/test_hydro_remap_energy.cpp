@@ -85,8 +85,11 @@ RemapEnergy one_remap(Hydro& h, double t, bool debar) {
   RemapEnergy r;
   r.before = total_energy(h) + boundary_terms(h);
   const double loss0 = s.balance.remap_ke_loss;
+  const double work0 = s.balance.remap_lagrangian_work;
   EXPECT_FALSE(ver::hydro::remap(h, dt).failed);
-  r.after = total_energy(h) + boundary_terms(h);
+  // the Lagrangian step's work completed in mixed cells (complete_lagrangian_work) is not the
+  // remap's: without it the remap conserves
+  r.after = total_energy(h) + boundary_terms(h) - (s.balance.remap_lagrangian_work - work0);
   r.loss = s.balance.remap_ke_loss - loss0;
   return r;
 }
@@ -142,6 +145,26 @@ TEST(HydroRemapEnergy, CorrectionClosesMostOfTheRunsBalance) {
               sod_off, cu_on, cu_off);
   EXPECT_LT(std::abs(sod_on), 0.25 * std::abs(sod_off));
   EXPECT_LT(std::abs(cu_on), 0.1 * std::abs(cu_off));
+}
+
+/// The mixed and void cells' share of the balance (complete_lagrangian_work): the copper flyer
+/// with a free rear on VER sand, where the contact is a mixed cell and void enters behind the
+/// flyer; the materials' work (s - p - q)_m dV_m of the sharing rule is not the cell's sigma dV
+/// there. Completing it closes the run's balance to the single-material level.
+TEST(HydroRemapEnergy, MixedCellWorkClosesTheFlyersBalance) {
+  Hydro h = ver::test::make(flyer_deck(""));
+  ver::test::run_to(h, 2e-6);
+  const ver::hydro::BalanceReport b = ver::hydro::balance(h);
+  const ver::hydro::Balance& s = h.state.balance;
+  std::printf(
+      "copper on sand, free rear: energy balance %.2e, mixed-cell work %.3e (relative "
+      "%.2e)\n",
+      b.energy_error, s.remap_lagrangian_work, s.remap_lagrangian_work / h.state.initial_energy);
+  // measured -1.9e-6 with 2.4e-4 of work completed: the balance without it was 130 times worse
+  EXPECT_LT(std::abs(b.energy_error), 5e-6);
+  EXPECT_GT(std::abs(s.remap_lagrangian_work), 1e-4 * h.state.initial_energy);
+  EXPECT_LT(std::abs(b.energy_error),
+            0.02 * std::abs(s.remap_lagrangian_work) / h.state.initial_energy);
 }
 
 /// Copper on copper at 9 km/s (inflow, one material: no mixed cell, no void), 200 cells.

@@ -8,6 +8,7 @@ namespace ver::hydro {
 CycleFailure update_energy(Hydro& h) {
   const bool centred = h.deck.control.energy == EnergyForm::kCentred;
   const State& s = h.state;
+  h.work_materials.assign(static_cast<std::size_t>(s.cells), 0.0);
   for (int k = 0; k < h.nmat(); ++k) {
     MaterialField& f = h.state.mats[k];
     MaterialScratch& w = h.scratch[k];
@@ -38,6 +39,7 @@ CycleFailure update_energy(Hydro& h) {
     }
     for (const Run& r : w.runs)
       for (int j = r.first; j < r.first + r.count; ++j) {
+        h.work_materials[j] += f.mass[j] * (w.e_star[j] - f.e[j]);
         f.vol[j] = w.vol_new[j];
         f.rho[j] = w.rho_new[j];
         f.e[j] = w.e_star[j];

@@ -55,6 +55,7 @@ struct Hydro {
   std::vector<double> v_old, v_new, sigma, q_new, accel, node_mass, u_half;
   std::vector<double> delta, face_mass, node_momentum, node_ke;  // remap: per face / node
   std::vector<double> power_lagrange;  // remap: sigma du of the Lagrangian cells at n+1
+  std::vector<double> work_materials;  // M de of the cell's materials in the Lagrangian step
   std::vector<double> centre_u;        // remap: the velocity each cell centre's mass flux carries
   std::vector<char> node_limited;      // remap: 1 where a node's outgoing fluxes are donor-cell
   HostClocks clocks;                   // wall time of the host materials' block calls (timing.json)

@@ -36,7 +36,8 @@ struct Balance {
   // Eulerian: the kinetic energy the momentum remap removed, and the part of it given back to
   // the internal energy (`debar on`; not a balance term: kinetic turned into internal energy)
   double remap_ke_loss = 0.0, remap_ke_returned = 0.0;
-  double remap_centring = 0.0;  // centre_remap_energy's heat (remap_energy.hpp)
+  double remap_centring = 0.0;         // centre_remap_energy's heat (remap_energy.hpp)
+  double remap_lagrangian_work = 0.0;  // complete_lagrangian_work's heat (remap_energy.hpp)
 };
 
 /// Counters for the summary.

@@ -15,7 +15,8 @@ namespace ver::hydro {
 namespace {
 
 constexpr char kMagic[8] = {'V', 'E', 'R', 'H', 'Y', 'D', 'R', 'O'};
-constexpr std::uint32_t kFormat = 3;  // 2: the run id; 3: the remap's kinetic-energy terms
+constexpr std::uint32_t kFormat = 4;  // 2: the run id; 3: the remap's kinetic-energy terms;
+                                      // 4: the mixed cells' Lagrangian work
 
 class Writer {
  public:

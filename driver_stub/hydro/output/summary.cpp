@@ -163,6 +163,7 @@ std::string summary_json(const Hydro& h, const RunBook& book, double wall_second
   j.number("remap_kinetic_loss", s.balance.remap_ke_loss);
   j.number("remap_kinetic_returned", s.balance.remap_ke_returned);
   j.number("remap_time_centring", s.balance.remap_centring);
+  j.number("remap_lagrangian_work", s.balance.remap_lagrangian_work);
   j.number("relative_error", b.energy_error);
   j.end_object();
   j.begin_object("ver_hooks");

@@ -27,7 +27,10 @@ CycleFailure remap(Hydro& h, double dt) {
       return f;
     }
   }
-  if (h.deck.control.debar) lagrangian_stress_power(h, dt);
+  if (h.deck.control.debar) {
+    lagrangian_stress_power(h, dt);
+    complete_lagrangian_work(h, dt);
+  }
   partition_fluxes(h);
   material_fluxes(h);
   momentum_fluxes(h);

@@ -56,6 +56,19 @@ void lagrangian_stress_power(Hydro& h, double dt) {
   }
 }
 
+void complete_lagrangian_work(Hydro& h, double dt) {
+  State& s = h.state;
+  for (int j = 0; j < s.cells; ++j) {
+    const double m = cell_mass(s, j);
+    if (!(m > 0.0)) continue;
+    const double dv = h.v_new[j] - h.v_old[j];  // dt du
+    const double heat = 0.5 * (h.sigma[j] * dv + dt * h.power_lagrange[j]) - h.work_materials[j];
+    for (auto& f : s.mats)
+      if (f.mass[j] > 0.0) f.e[j] += heat / m;
+    s.balance.remap_lagrangian_work += heat;
+  }
+}
+
 void centre_remap_energy(Hydro& h, double dt) {
   State& s = h.state;
   const int n = s.cells;

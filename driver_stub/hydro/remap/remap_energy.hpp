@@ -29,6 +29,17 @@ void return_kinetic_energy(Hydro& h);
 /// the step) into h.power_lagrange.
 void lagrangian_stress_power(Hydro& h, double dt);
 
+/// After lagrangian_stress_power (`debar on`): the Lagrangian step's energy update works per
+/// material, M_m de_m = (s - p - q)_m dV_m with the volume-change sharing rule's dV_m, while the
+/// node velocities see the cell's stress sigma = sum_m f_m (s - p)_m - q; in a cell with
+/// several materials or void the two works differ (sum_m (s - p)_m (dV_m - f_m dV): the
+/// materials' pressures differ; q dV_void is given to no one). Each cell gets the difference
+///   dt/2 (sigma(n) + sigma(n+1)) du - sum_m M_m de_m
+/// (sigma(n): the kick's, h.sigma; sigma(n+1) du: h.power_lagrange; M_m de_m:
+/// h.work_materials) into its internal energy (materials by mass); 0 to round-off in a cell of
+/// one material. The sum goes into the balance's remap_lagrangian_work.
+void complete_lagrangian_work(Hydro& h, double dt);
+
 /// After the end-of-cycle thermodynamics: each cell's share dt/2 (sigma du (remapped) -
 /// sigma du (Lagrangian)) goes into its internal energy (materials by mass). The EOS values of
 /// the cell are those before this small change until the next cycle's predictor.
