@@ -84,10 +84,14 @@ def run(ver, deck, run_dir, cells=None):
 
 def last_profile(run_dir):
     files = sorted(glob.glob(os.path.join(run_dir, "profile_*.csv")))
-    with open(files[-1]) as f:
-        f.readline()
-        names = f.readline().strip().split(",")
-    data = np.loadtxt(files[-1], delimiter=",", skiprows=2, ndmin=2)
+    with open(files[-1]) as f:  # a head of '#' lines (time, provenance), then the names
+        head = 0
+        line = f.readline()
+        while line.startswith("#"):
+            head += 1
+            line = f.readline()
+        names = line.strip().split(",")
+    data = np.loadtxt(files[-1], delimiter=",", skiprows=head + 1, ndmin=2)
     return {n: data[:, i] for i, n in enumerate(names)}
 
 
