@@ -1,9 +1,12 @@
 // The block parsers of the deck (one file per group of blocks) and the cross-checks.
 #pragma once
 
+#include <set>
+#include <string>
 #include <string_view>
 
 #include "driver_stub/hydro/input/deck.hpp"
+#include "driver_stub/hydro/input/deck_error.hpp"
 #include "driver_stub/hydro/input/deck_reader.hpp"
 
 namespace ver::hydro {
@@ -22,7 +25,11 @@ void parse_boundary(std::string_view file, const Block& block, Deck& deck);
 bool parse_state_key(Cursor& cursor, const Token& key, StateSpec& state);
 
 /// The rules between blocks (materials referenced exist, VER materials have both lines,
-/// ranges against the mesh, ...).
+/// ranges against the mesh, ...): every violation is recorded in `errors`, except for the rules
+/// that read a block named in `unclean` (its values may be the defaults of a failed key).
+void check_deck(Deck& deck, DeckErrors& errors, const std::set<std::string>& unclean);
+
+/// The same on a deck whose blocks are clean; throws one DeckError listing every violation.
 void check_deck(Deck& deck);
 
 }  // namespace ver::hydro

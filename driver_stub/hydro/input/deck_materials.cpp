@@ -30,8 +30,7 @@ int material_number(Cursor& in, std::string_view file, const Token& first) {
 }
 
 void parse_mgrun(Cursor& in, MieGruneisenParams& mg, std::set<std::string>& given) {
-  while (!in.done()) {
-    const Token& key = in.next();
+  in.each_key({"r0", "cs", "s1", "g0", "cv", "t0"}, [&](const Token& key) {
     in.once(key, given, "this line");
     if (key.lower == "r0") {
       mg.rho0 = in.number(key, kPositive);
@@ -48,12 +47,11 @@ void parse_mgrun(Cursor& in, MieGruneisenParams& mg, std::set<std::string>& give
     } else {
       in.unknown(key, "eos (mgrun)", "R0 (g/cm3), CS (cm/s), S1, G0, CV (erg/(g eV)), T0 (eV)");
     }
-  }
+  });
 }
 
 void parse_ideal(Cursor& in, IdealGasParams& gas, std::set<std::string>& given) {
-  while (!in.done()) {
-    const Token& key = in.next();
+  in.each_key({"gamma", "cv"}, [&](const Token& key) {
     in.once(key, given, "this line");
     if (key.lower == "gamma") {
       gas.gamma = in.number(key, {1.0, 5.0, true, false});
@@ -62,32 +60,28 @@ void parse_ideal(Cursor& in, IdealGasParams& gas, std::set<std::string>& given) 
     } else {
       in.unknown(key, "eos (ideal)", "GAMMA, CV (erg/(g eV))");
     }
-  }
+  });
 }
 
 void parse_ve(Cursor& in, std::string_view file, const Token& model, VeParams& ve,
               std::set<std::string>& given) {
-  bool r0 = false, t0 = false, cv = false;
-  while (!in.done()) {
-    const Token& key = in.next();
+  const std::size_t before = in.errors();
+  in.each_key({"r0", "t0", "cv"}, [&](const Token& key) {
     in.once(key, given, "this line");
     if (key.lower == "r0") {
       ve.r0 = in.number(key, kPositive);
-      r0 = true;
     } else if (key.lower == "t0") {
       ve.t0 = in.number(key, kPositive);
-      t0 = true;
     } else if (key.lower == "cv") {
       ve.cv = in.number(key, kPositive);
-      cv = true;
     } else {
       in.unknown(key, "eos (ve)",
                  "R0 (rho0), T0 (the gas density rho0g, not a temperature), CV (rho0s), g/cm3");
     }
-  }
-  if (!r0 || !t0 || !cv)
+  });
+  if (given.count("r0") == 0 || given.count("t0") == 0 || given.count("cv") == 0)
     deck_fail(file, model.line, model.text, "the ve line needs R0=, T0= and CV=");
-  if (!(ve.t0 < ve.r0 && ve.r0 < ve.cv))
+  if (in.errors() == before && !(ve.t0 < ve.r0 && ve.r0 < ve.cv))
     deck_fail(file, model.line, model.text,
               fmt::format("needs 0 < T0 < R0 < CV (gas < porous < solid density); got T0 = {}, "
                           "R0 = {}, CV = {}",
@@ -97,39 +91,34 @@ void parse_ve(Cursor& in, std::string_view file, const Token& model, VeParams& v
 /// mat<N> palpha ROW [R0= PE= PS= N= CE=]; PE, PS, CE required.
 void parse_palpha(Cursor& in, std::string_view file, const Token& model, PAlphaParams& pa,
                   std::set<std::string>& given) {
-  bool pe = false, ps = false, ce = false;
-  while (!in.done()) {
-    const Token& key = in.next();
+  const std::size_t before = in.errors();
+  in.each_key({"r0", "pe", "ps", "n", "ce"}, [&](const Token& key) {
     in.once(key, given, "this line");
     if (key.lower == "r0") {
       pa.r0 = in.number(key, kPositive);
     } else if (key.lower == "pe") {
       pa.pe = in.number(key, kPositive);
-      pe = true;
     } else if (key.lower == "ps") {
       pa.ps = in.number(key, kPositive);
-      ps = true;
     } else if (key.lower == "n") {
       pa.n = in.number(key, {0.0, 10.0, true, false});
     } else if (key.lower == "ce") {
       pa.ce = in.number(key, kPositive);
-      ce = true;
     } else {
       in.unknown(key, "eos (palpha)",
                  "R0 (g/cm3), PE, PS (dyn/cm2), N, CE (cm/s); the solid is the VP_data row named "
                  "after 'palpha'");
     }
-  }
-  if (!pe || !ps || !ce)
+  });
+  if (given.count("pe") == 0 || given.count("ps") == 0 || given.count("ce") == 0)
     deck_fail(file, model.line, model.text, "the palpha line needs PE=, PS= and CE=");
-  if (!(pa.pe < pa.ps))
+  if (in.errors() == before && !(pa.pe < pa.ps))
     deck_fail(file, model.line, "PS",
               fmt::format("PS = {} must exceed PE = {} (dyn/cm2)", pa.ps, pa.pe));
 }
 
 void parse_vm(Cursor& in, VonMisesParams& vm, std::set<std::string>& given) {
-  while (!in.done()) {
-    const Token& key = in.next();
+  in.each_key({"g0", "y0"}, [&](const Token& key) {
     in.once(key, given, "this line");
     if (key.lower == "g0") {
       vm.g0 = in.number(key, kPositive);
@@ -138,12 +127,11 @@ void parse_vm(Cursor& in, VonMisesParams& vm, std::set<std::string>& given) {
     } else {
       in.unknown(key, "epdata (VM)", "G0, Y0 (dyn/cm2, the solid's; scaled by 1/alpha)");
     }
-  }
+  });
 }
 
 void parse_sg(Cursor& in, SteinbergGuinanParams& sg, std::set<std::string>& given) {
-  while (!in.done()) {
-    const Token& key = in.next();
+  in.each_key({"g0", "y0", "ymax", "beta", "n", "a", "b", "epsi", "tmelt"}, [&](const Token& key) {
     in.once(key, given, "this line");
     const std::string& k = key.lower;
     if (k == "g0") {
@@ -168,14 +156,14 @@ void parse_sg(Cursor& in, SteinbergGuinanParams& sg, std::set<std::string>& give
       in.unknown(key, "epdata (sg)",
                  "G0, Y0, YMAX (dyn/cm2), BETA, N, A (cm2/dyn), B (1/eV), EPSI, TMELT (eV)");
     }
-  }
+  });
 }
 
 }  // namespace
 
 void parse_eos(std::string_view file, const Block& block, Deck& deck) {
-  for (const DeckLine& line : block.lines) {
-    Cursor in = Cursor::of_line(file, line);
+  each_line(block, [&](const DeckLine& line) {
+    Cursor in = Cursor::of_line(file, line, block.errors);
     const Token& first = in.next();
     if (first.lower.rfind("mat", 0) != 0)
       in.unknown(first, "eos", "mat<N> MODEL NAME [KEY = VALUE ...]");
@@ -212,18 +200,18 @@ void parse_eos(std::string_view file, const Block& block, Deck& deck) {
           fmt::format("'{}' is not an EOS model (allowed: mgrun, ideal, ve, palpha)", model.text));
     }
     deck.eos.push_back(std::move(e));
-  }
+  });
 }
 
 void parse_epdata(std::string_view file, const Block& block, Deck& deck) {
-  for (const DeckLine& line : block.lines) {
-    Cursor in = Cursor::of_line(file, line);
+  each_line(block, [&](const DeckLine& line) {
+    Cursor in = Cursor::of_line(file, line, block.errors);
     const Token& first = in.next();
     if (first.lower == "vpdata") {
       deck.vpdata = in.word(first).text;
       deck.vpdata_line = line.number;
       if (!in.done()) in.unknown(in.peek(), "epdata (vpdata)", "one path");
-      continue;
+      return;
     }
     if (first.lower != "matep") in.unknown(first, "epdata", "vpdata PATH, matep N MODEL NAME ...");
     EpEntry ep;
@@ -240,12 +228,16 @@ void parse_epdata(std::string_view file, const Block& block, Deck& deck) {
       ep.kind = EpKind::kVer;
       while (!in.done()) {
         const Token& key = in.next();
-        if (!ui_index(key.text))
-          in.unknown(key, "epdata (VER)", fmt::format("the VP_data keys {}", ui_key_list()));
-        for (const auto& [k, v] : ep.overrides)
-          if (ui_index(k) == ui_index(key.text))
-            deck_fail(file, key.line, key.text, "given twice on this line");
-        ep.overrides.emplace_back(key.text, in.number(key, {-kInf, kInf, true, true}));
+        in.guard_if(
+            key, [](const Token& t) { return ui_index(t.text).has_value(); },
+            [&] {
+              if (!ui_index(key.text))
+                in.unknown(key, "epdata (VER)", fmt::format("the VP_data keys {}", ui_key_list()));
+              for (const auto& [k, v] : ep.overrides)
+                if (ui_index(k) == ui_index(key.text))
+                  deck_fail(file, key.line, key.text, "given twice on this line");
+              ep.overrides.emplace_back(key.text, in.number(key, {-kInf, kInf, true, true}));
+            });
       }
     } else if (model.lower == "sg" || model.lower == "sgl" || model.lower == "steinberg") {
       ep.kind = EpKind::kSteinbergGuinan;
@@ -263,7 +255,7 @@ void parse_epdata(std::string_view file, const Block& block, Deck& deck) {
                 fmt::format("'{}' is not a strength model (allowed: VER, SG, VM)", model.text));
     }
     deck.ep.push_back(std::move(ep));
-  }
+  });
 }
 
 }  // namespace ver::hydro

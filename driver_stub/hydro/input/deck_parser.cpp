@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -16,18 +17,19 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+constexpr std::array<std::string_view, 18> kControlKeys{
+    "tstop",    "cfl",   "dtfrac", "mode",  "edit",    "progress", "maxcycles", "dtinit", "dtmax",
+    "dtgrowth", "qquad", "qlin",   "block", "threads", "energy",   "retries",   "vfmin",  "debar"};
+
 }  // namespace
 
 void parse_control(std::string_view file, const Block& block, Control& c) {
   Cursor in = Cursor::of_block(file, block);
-  bool has_tstop = false;
-  while (!in.done()) {
-    const Token& key = in.next();
+  in.each_key(kControlKeys, [&](const Token& key) {
     const std::string& k = key.lower;
     in.once(key, c.given, "block 'control'", k == "dtfrac" ? "cfl" : "");
     if (k == "tstop") {
       c.tstop = in.number(key, {0.0, kInf, true, true});
-      has_tstop = true;
     } else if (k == "cfl" || k == "dtfrac") {
       c.cfl = in.number(key, {0.0, 0.9, true, false});
     } else if (k == "mode") {
@@ -87,16 +89,16 @@ void parse_control(std::string_view file, const Block& block, Control& c) {
                  "tstop, cfl, mode, edit, progress, maxcycles, dtinit, dtmax, dtgrowth, qquad, "
                  "qlin, block, threads, energy, retries, vfmin, debar");
     }
-  }
-  if (!has_tstop) deck_fail(file, block.line, "tstop", "required in block 'control'");
+  });
+  if (c.given.count("tstop") == 0) in.report(block.line, "tstop", "required in block 'control'");
 }
 
 void parse_mesh(std::string_view file, const Block& block, Mesh& mesh) {
   Cursor in = Cursor::of_block(file, block);
   std::set<std::string> seen;
   mesh.line = block.line;
-  while (!in.done()) {
-    const Token& key = in.next();
+  const std::size_t before = in.errors();
+  in.each_key({"x0", "x1", "cells"}, [&](const Token& key) {
     in.once(key, seen, "block 'mesh'");
     if (key.lower == "x0") {
       mesh.x0 = in.number(key, {-kInf, kInf, true, true});
@@ -107,19 +109,18 @@ void parse_mesh(std::string_view file, const Block& block, Mesh& mesh) {
     } else {
       in.unknown(key, "mesh", "x0, x1, cells");
     }
-  }
+  });
   for (const char* need : {"x0", "x1", "cells"})
-    if (seen.count(need) == 0) deck_fail(file, block.line, need, "required in block 'mesh'");
-  if (!(mesh.x1 > mesh.x0))
-    deck_fail(file, block.line, "x1",
+    if (seen.count(need) == 0) in.report(block.line, need, "required in block 'mesh'");
+  if (in.errors() == before && !(mesh.x1 > mesh.x0))
+    in.report(block.line, "x1",
               fmt::format("x1 = {} must be greater than x0 = {}", mesh.x1, mesh.x0));
 }
 
 void parse_tracer(std::string_view file, const Block& block, TracerSpec& tracers) {
   Cursor in = Cursor::of_block(file, block);
   std::set<std::string> seen;
-  while (!in.done()) {
-    const Token& key = in.next();
+  in.each_key({"add", "x", "interval"}, [&](const Token& key) {
     if (key.lower == "interval") in.once(key, seen, "block 'tracer'");
     if (key.lower == "add" || key.lower == "x") {
       tracers.x.push_back(in.number(key, {-kInf, kInf, true, true}));
@@ -128,14 +129,13 @@ void parse_tracer(std::string_view file, const Block& block, TracerSpec& tracers
     } else {
       in.unknown(key, "tracer", "add (or x), interval");
     }
-  }
+  });
 }
 
 void parse_edit(std::string_view file, const Block& block, Edit& edit) {
   Cursor in = Cursor::of_block(file, block);
   std::set<std::string> seen;
-  while (!in.done()) {
-    const Token& key = in.next();
+  in.each_key({"times", "time", "restart", "keep"}, [&](const Token& key) {
     if (key.lower == "restart" || key.lower == "keep") in.once(key, seen, "block 'edit'");
     if (key.lower == "times" || key.lower == "time") {
       const int line = key.line;
@@ -151,61 +151,63 @@ void parse_edit(std::string_view file, const Block& block, Edit& edit) {
     } else {
       in.unknown(key, "edit", "times, restart N [keep K]");
     }
-  }
+  });
 }
 
 Deck parse_deck(std::string_view text, std::string_view file) {
   Deck deck;
   deck.file = std::string(file);
   deck.hash = fnv1a(text);
-  const std::vector<Block> blocks = split_blocks(file, lex_deck(text));
-  // Every block is parsed even after an error in another one: the first error of each block
-  // is reported, up to kMaxErrors, in one message (one per line); the rules between blocks are
-  // checked only when the blocks are clean.
-  constexpr std::size_t kMaxErrors = 20;
-  std::vector<std::string> errors;
-  std::set<std::string> seen;
-  for (const Block& b : blocks) {
-    if (errors.size() >= kMaxErrors) break;
-    try {
-      if (b.name != "eos" && b.name != "epdata" && b.name != "diatom" && seen.count(b.name) > 0)
-        deck_fail(file, b.line, b.name, "this block may appear only once");
-      seen.insert(b.name);
-      if (b.name == "title") {
-        for (const auto& line : b.lines)
-          for (const auto& t : line.tokens) deck.title += (deck.title.empty() ? "" : " ") + t.text;
-      } else if (b.name == "control") {
-        parse_control(file, b, deck.control);
-      } else if (b.name == "mesh") {
-        parse_mesh(file, b, deck.mesh);
-      } else if (b.name == "eos") {
-        parse_eos(file, b, deck);
-      } else if (b.name == "epdata") {
-        parse_epdata(file, b, deck);
-      } else if (b.name == "diatom") {
-        parse_diatom(file, b, deck);
-      } else if (b.name == "boundary") {
-        parse_boundary(file, b, deck);
-      } else if (b.name == "tracer") {
-        parse_tracer(file, b, deck.tracers);
-      } else if (b.name == "edit") {
-        parse_edit(file, b, deck.edit);
+  // One pass reports every error it can find, up to DeckErrors::kCap: within a block the cursor
+  // resumes at the next key after an error, every block is parsed after an error in another,
+  // and the rules between blocks are checked on the blocks they read only when those are clean
+  // (a region naming a material whose eos line failed is not reported again).
+  DeckErrors errors{std::string(file)};
+  std::set<std::string> seen, unclean;
+  try {
+    const std::vector<Block> blocks = split_blocks(file, lex_deck(text), &errors);
+    const bool layout_clean = errors.count() == 0;  // no unknown or unclosed block
+    for (const Block& b : blocks) {
+      const std::size_t before = errors.count();
+      try {
+        if (b.name != "eos" && b.name != "epdata" && b.name != "diatom" && seen.count(b.name) > 0)
+          deck_fail(file, b.line, b.name, "this block may appear only once");
+        seen.insert(b.name);
+        if (b.name == "title") {
+          for (const auto& line : b.lines)
+            for (const auto& t : line.tokens)
+              deck.title += (deck.title.empty() ? "" : " ") + t.text;
+        } else if (b.name == "control") {
+          parse_control(file, b, deck.control);
+        } else if (b.name == "mesh") {
+          parse_mesh(file, b, deck.mesh);
+        } else if (b.name == "eos") {
+          parse_eos(file, b, deck);
+        } else if (b.name == "epdata") {
+          parse_epdata(file, b, deck);
+        } else if (b.name == "diatom") {
+          parse_diatom(file, b, deck);
+        } else if (b.name == "boundary") {
+          parse_boundary(file, b, deck);
+        } else if (b.name == "tracer") {
+          parse_tracer(file, b, deck.tracers);
+        } else if (b.name == "edit") {
+          parse_edit(file, b, deck.edit);
+        }
+      } catch (const DeckError& e) {
+        errors.add(e.what());
       }
-    } catch (const DeckError& e) {
-      errors.emplace_back(e.what());
+      if (errors.count() > before) unclean.insert(b.name);
     }
+    for (const char* need : {"control", "mesh", "eos", "diatom"})
+      if (seen.count(need) == 0) {
+        errors.add(0, need, "required block is missing");
+        unclean.insert(need);
+      }
+    if (layout_clean) check_deck(deck, errors, unclean);
+  } catch (const DeckErrors::Full&) {
   }
-  for (const char* need : {"control", "mesh", "eos", "diatom"})
-    if (seen.count(need) == 0 && errors.size() < kMaxErrors)
-      errors.push_back(fmt::format("{}: keyword '{}': required block is missing", file, need));
-  if (!errors.empty()) {
-    std::string all;
-    for (const auto& e : errors) all += (all.empty() ? "" : "\n") + e;
-    if (errors.size() >= kMaxErrors)
-      all += fmt::format("\n{}: stopped after {} errors", file, kMaxErrors);
-    throw DeckError(all);
-  }
-  check_deck(deck);
+  errors.finish();
   return deck;
 }
 

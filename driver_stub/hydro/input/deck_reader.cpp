@@ -9,44 +9,6 @@
 
 namespace ver::hydro {
 
-std::string escaped(std::string_view bytes) {
-  std::string out;
-  for (const char ch : bytes) {
-    const auto u = static_cast<unsigned char>(ch);
-    if (u < 0x20 || u >= 0x7f)
-      out += fmt::format("\\x{:02x}", static_cast<unsigned>(u));
-    else
-      out += ch;
-  }
-  return out;
-}
-
-namespace {
-
-/// Control characters escaped (a word of a binary file echoed in a message); UTF-8 kept.
-std::string printable(std::string_view text) {
-  std::string out;
-  for (const char ch : text) {
-    const auto u = static_cast<unsigned char>(ch);
-    if (u < 0x20 || u == 0x7f)
-      out += fmt::format("\\x{:02x}", static_cast<unsigned>(u));
-    else
-      out += ch;
-  }
-  return out;
-}
-
-}  // namespace
-
-void deck_fail(std::string_view file, int line, std::string_view keyword,
-               std::string_view message) {
-  std::string where(file);
-  if (line > 0) where += fmt::format(":{}", line);
-  if (keyword.empty()) throw DeckError(fmt::format("{}: {}", where, printable(message)));
-  throw DeckError(
-      fmt::format("{}: keyword '{}': {}", where, printable(keyword), printable(message)));
-}
-
 namespace {
 
 constexpr std::array<std::string_view, 9> kBlocks{"title",  "control",  "mesh",   "eos", "epdata",
@@ -60,7 +22,19 @@ bool is_block(std::string_view word) {
 
 }  // namespace
 
-std::vector<Block> split_blocks(std::string_view file, const std::vector<DeckLine>& lines) {
+namespace {
+
+/// Records `message` in `errors`, or throws it without a collector.
+void record(DeckErrors* errors, std::string_view file, int line, std::string_view keyword,
+            std::string_view message) {
+  if (errors == nullptr) deck_fail(file, line, keyword, message);
+  errors->add(line, keyword, message);
+}
+
+}  // namespace
+
+std::vector<Block> split_blocks(std::string_view file, const std::vector<DeckLine>& lines,
+                                DeckErrors* errors) {
   std::vector<Block> blocks;
   std::size_t i = 0;
   while (i < lines.size()) {
@@ -70,11 +44,15 @@ std::vector<Block> split_blocks(std::string_view file, const std::vector<DeckLin
       ++i;
       continue;
     }
-    if (!is_block(word.lower))
-      deck_fail(file, word.line, word.text,
-                "not a block keyword (allowed: title, control, mesh, eos, epdata, diatom, "
-                "boundary, tracer, edit)");
-    Block block{word.lower, word.line, {}};
+    if (!is_block(word.lower)) {
+      record(errors, file, word.line, word.text,
+             "not a block keyword (allowed: title, control, mesh, eos, epdata, diatom, "
+             "boundary, tracer, edit)");
+      for (++i; i < lines.size() && !is_block(lines[i].tokens.front().lower); ++i) {
+      }
+      continue;
+    }
+    Block block{word.lower, word.line, {}, errors};
     if (open.tokens.size() > 1) {
       DeckLine rest{open.number, {open.tokens.begin() + 1, open.tokens.end()}};
       block.lines.push_back(std::move(rest));
@@ -94,18 +72,32 @@ std::vector<Block> split_blocks(std::string_view file, const std::vector<DeckLin
         ++i;
         break;
       }
-      if (is_block(first) && lines[i].tokens.size() == 1)  // "edit = 1e-6" is a key
-        deck_fail(file, lines[i].number, lines[i].tokens.front().text,
-                  fmt::format("block '{}' opened at line {} is not closed by '{}'", block.name,
-                              block.line, end_word));
+      if (is_block(first) && lines[i].tokens.size() == 1) {  // "edit = 1e-6" is a key
+        record(errors, file, lines[i].number, lines[i].tokens.front().text,
+               fmt::format("block '{}' opened at line {} is not closed by '{}'", block.name,
+                           block.line, end_word));
+        closed = true;  // recorded: the block ends here, the next one opens
+        break;
+      }
       block.lines.push_back(lines[i]);
     }
     if (!closed)
-      deck_fail(file, block.line, block.name,
-                fmt::format("block not closed: '{}' missing before the end of the file", end_word));
+      record(errors, file, block.line, block.name,
+             fmt::format("block not closed: '{}' missing before the end of the file", end_word));
     blocks.push_back(std::move(block));
   }
   return blocks;
+}
+
+void each_line(const Block& block, const std::function<void(const DeckLine&)>& read) {
+  for (const DeckLine& line : block.lines) {
+    try {
+      read(line);
+    } catch (const DeckError& e) {
+      if (block.errors == nullptr) throw;
+      block.errors->add(e.what());
+    }
+  }
 }
 
 bool Range::contains(double v) const {
@@ -123,19 +115,19 @@ std::string Range::text() const {
   return fmt::format("{}{}, {}{}", lo_open ? '(' : '[', bound(lo), bound(hi), hi_open ? ')' : ']');
 }
 
-Cursor::Cursor(std::string_view file, std::vector<Token> tokens, int end_line)
-    : file_(file), tokens_(std::move(tokens)), end_line_(end_line) {}
+Cursor::Cursor(std::string_view file, std::vector<Token> tokens, int end_line, DeckErrors* errors)
+    : file_(file), tokens_(std::move(tokens)), end_line_(end_line), errors_(errors) {}
 
 Cursor Cursor::of_block(std::string_view file, const Block& block) {
   std::vector<Token> tokens;
   for (const auto& line : block.lines)
     tokens.insert(tokens.end(), line.tokens.begin(), line.tokens.end());
   const int end = block.lines.empty() ? block.line : block.lines.back().number;
-  return Cursor(file, std::move(tokens), end);
+  return Cursor(file, std::move(tokens), end, block.errors);
 }
 
-Cursor Cursor::of_line(std::string_view file, const DeckLine& line) {
-  return Cursor(file, line.tokens, line.number);
+Cursor Cursor::of_line(std::string_view file, const DeckLine& line, DeckErrors* errors) {
+  return Cursor(file, line.tokens, line.number, errors);
 }
 
 const Token& Cursor::peek() const {
@@ -181,6 +173,51 @@ void Cursor::once(const Token& key, std::set<std::string>& seen, std::string_vie
 void Cursor::unknown(const Token& key, std::string_view block, std::string_view allowed) const {
   deck_fail(file_, key.line, key.text,
             fmt::format("unknown in block '{}' (allowed: {})", block, allowed));
+}
+
+void Cursor::guard(const Token& key, std::span<const std::string_view> keys,
+                   const std::function<void()>& read) {
+  guard_if(
+      key,
+      [&](const Token& t) {
+        for (const auto k : keys)
+          if (k == t.lower) return true;
+        return false;
+      },
+      read);
+}
+
+void Cursor::guard_if(const Token& key, const std::function<bool(const Token&)>& is_key,
+                      const std::function<void()>& read) {
+  const std::size_t start = pos_;
+  try {
+    read();
+  } catch (const DeckError& e) {
+    if (errors_ == nullptr) throw;
+    errors_->add(e.what());
+    // A bad value was taken: skip any further numbers of the key. The key itself was bad
+    // (unknown, repeated): skip its values, up to a known key or the next line.
+    const bool value_taken = pos_ > start;
+    while (!done()) {
+      const Token& t = tokens_[pos_];
+      if (value_taken && !parse_number(t.text)) break;
+      const bool opens_line = pos_ == 0 || tokens_[pos_ - 1].line != t.line;
+      if (is_key(t) || (opens_line && t.line != key.line)) break;
+      ++pos_;
+    }
+  }
+}
+
+void Cursor::each_key(std::span<const std::string_view> keys,
+                      const std::function<void(const Token&)>& read) {
+  while (!done()) {
+    const Token& key = next();
+    guard(key, keys, [&] { read(key); });
+  }
+}
+
+void Cursor::report(int line, std::string_view keyword, std::string_view message) const {
+  record(errors_, file_, line, keyword, message);
 }
 
 }  // namespace ver::hydro

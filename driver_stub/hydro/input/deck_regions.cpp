@@ -1,6 +1,8 @@
 // The `diatom` (material inserts) and `boundary` blocks, and the state keys they share.
 #include <fmt/format.h>
 
+#include <array>
+#include <initializer_list>
 #include <set>
 #include <string>
 
@@ -38,15 +40,26 @@ void read_box(Cursor& in, const Token& insert, Insert& ins) {
   if (!p1 || !p2) deck_fail(in.file(), insert.line, insert.text, "insert box needs p1 and p2");
 }
 
-void check_state(std::string_view file, int line, std::string_view what, const StateSpec& s) {
-  if (s.material == 0) deck_fail(file, line, "material", fmt::format("required in {}", what));
-  if (!(s.density > 0.0)) deck_fail(file, line, "density", fmt::format("required in {}", what));
+/// The state's required keys (not given at all: a key given with a bad value is reported
+/// already) and its one thermal key.
+void check_state(const Cursor& in, int line, std::string_view what, const StateSpec& s,
+                 const std::set<std::string>& given) {
+  if (s.material == 0 && given.count("material") == 0)
+    in.report(line, "material", fmt::format("required in {}", what));
+  if (!(s.density > 0.0) && given.count("density") == 0)
+    in.report(line, "density", fmt::format("required in {}", what));
   const int n =
       int{s.temperature.has_value()} + int{s.pressure.has_value()} + int{s.energy.has_value()};
   if (n > 1)
-    deck_fail(file, line, "temperature",
+    in.report(line, "temperature",
               fmt::format("give at most one of temperature, pressure, energy in {}", what));
 }
+
+constexpr std::array<std::string_view, 9> kPackageKeys{"x",       "insert",      "material",
+                                                       "density", "temperature", "pressure",
+                                                       "energy",  "velocity",    "endpackage"};
+constexpr std::array<std::string_view, 6> kInflowKeys{"material", "density", "temperature",
+                                                      "pressure", "energy",  "velocity"};
 
 }  // namespace
 
@@ -72,48 +85,50 @@ bool parse_state_key(Cursor& in, const Token& key, StateSpec& s) {
 
 void parse_diatom(std::string_view file, const Block& block, Deck& deck) {
   Cursor in = Cursor::of_block(file, block);
-  while (!in.done()) {
-    const Token& open = in.next();
+  in.each_key({"package"}, [&](const Token& open) {
     if (open.lower != "package") in.unknown(open, "diatom", "package NAME ... endpackage");
     Insert ins;
     ins.name = in.word(open).text;
     ins.line = open.line;
     bool region = false;
     std::set<std::string> seen;
+    const std::size_t before = in.errors();
     while (true) {
       if (in.done())
         deck_fail(file, open.line, open.text,
                   fmt::format("package '{}' is not closed by endpackage", ins.name));
       const Token& key = in.next();
       if (key.lower == "endpackage") break;
-      in.once(key, seen, fmt::format("package '{}'", ins.name), key.lower == "insert" ? "x" : "");
-      if (key.lower == "x") {
-        ins.x_lo = in.number(key, {-kInf, kInf, true, true});
-        ins.x_hi = in.number(key, {-kInf, kInf, true, true});
-        region = true;
-      } else if (key.lower == "insert") {
-        read_box(in, key, ins);
-        region = true;
-      } else if (!parse_state_key(in, key, ins.state)) {
-        in.unknown(key, "package",
-                   fmt::format("x LO HI, insert box p1 LO p2 HI endinsert, {}", kStateKeys));
-      }
+      in.guard(key, kPackageKeys, [&] {
+        in.once(key, seen, fmt::format("package '{}'", ins.name), key.lower == "insert" ? "x" : "");
+        if (key.lower == "x") {
+          ins.x_lo = in.number(key, {-kInf, kInf, true, true});
+          ins.x_hi = in.number(key, {-kInf, kInf, true, true});
+          region = true;
+        } else if (key.lower == "insert") {
+          read_box(in, key, ins);
+          region = true;
+        } else if (!parse_state_key(in, key, ins.state)) {
+          in.unknown(key, "package",
+                     fmt::format("x LO HI, insert box p1 LO p2 HI endinsert, {}", kStateKeys));
+        }
+      });
     }
-    if (!region)
-      deck_fail(file, open.line, open.text,
+    if (!region && seen.count("x") == 0)
+      in.report(open.line, open.text,
                 fmt::format("package '{}' needs its region (x LO HI)", ins.name));
-    if (!(ins.x_hi > ins.x_lo))
-      deck_fail(file, open.line, "x",
+    if (region && in.errors() == before && !(ins.x_hi > ins.x_lo))
+      in.report(open.line, "x",
                 fmt::format("package '{}': the upper end {} must exceed the lower end {}", ins.name,
                             ins.x_hi, ins.x_lo));
-    check_state(file, open.line, fmt::format("package '{}'", ins.name), ins.state);
+    check_state(in, open.line, fmt::format("package '{}'", ins.name), ins.state, seen);
     deck.inserts.push_back(std::move(ins));
-  }
+  });
 }
 
 void parse_boundary(std::string_view file, const Block& block, Deck& deck) {
-  for (const DeckLine& line : block.lines) {
-    Cursor in = Cursor::of_line(file, line);
+  each_line(block, [&](const DeckLine& line) {
+    Cursor in = Cursor::of_line(file, line, block.errors);
     const Token& side = in.next();
     Boundary* b = nullptr;
     if (side.lower == "left" || side.lower == "xlo") {
@@ -142,19 +157,18 @@ void parse_boundary(std::string_view file, const Block& block, Deck& deck) {
                             "transmissive)",
                             kind.text));
     }
+    if (b->kind != BoundaryKind::kInflow && !in.done())
+      deck_fail(file, in.peek().line, in.peek().text,
+                fmt::format("only an inflow boundary takes a state ('{}' after '{}')",
+                            in.peek().text, kind.text));
     std::set<std::string> seen;
-    while (!in.done()) {
-      const Token& key = in.next();
+    in.each_key(kInflowKeys, [&](const Token& key) {
       in.once(key, seen, "this boundary line");
-      if (b->kind != BoundaryKind::kInflow)
-        deck_fail(file, key.line, key.text,
-                  fmt::format("only an inflow boundary takes a state ('{}' after '{}')", key.text,
-                              kind.text));
       if (!parse_state_key(in, key, b->inflow)) in.unknown(key, "boundary (inflow)", kStateKeys);
-    }
+    });
     if (b->kind == BoundaryKind::kInflow)
-      check_state(file, line.number, "the inflow state", b->inflow);
-  }
+      check_state(in, line.number, "the inflow state", b->inflow, seen);
+  });
 }
 
 }  // namespace ver::hydro
