@@ -1,9 +1,12 @@
 #include "api/ver.hpp"
 
+#include <fmt/format.h>
+
 #include "eos_module/hugoniot.hpp"
 #include "eos_module/mixture.hpp"
 #include "ep_module/material.hpp"
 #include "ep_module/update.hpp"
+#include "ep_module/vp_data.hpp"
 #include "ep_module/vp_keys.hpp"
 #include "ep_module/vp_options.hpp"
 
@@ -20,6 +23,7 @@ EosState from(const eos::MixturePoint& m) {
   EosState s;
   s.ok = m.status == eos::EosStatus::kOk;
   s.status = eos::describe(m.status);
+  s.code = static_cast<int>(m.status);
   s.iterations = m.iterations;
   s.rho = m.rho;
   s.e = m.e;
@@ -35,7 +39,31 @@ EosState from(const eos::MixturePoint& m) {
   s.T_gas = m.gas.T;
   s.p_solid = m.solid.p;
   s.T_solid = m.solid.T;
+  s.rho_gas = m.phases.rho1;
+  s.rho_solid = m.phases.rho2;
   return s;
+}
+
+/// load_material with `values` replacing keys of the row before it is checked.
+MaterialResult with_values(const std::filesystem::path& vp_data, std::string_view name,
+                           const std::vector<std::pair<std::string, double>>& values) {
+  const VpData data = read_vp_data(vp_data);
+  if (!data.ok()) return {std::nullopt, data.errors};
+  const MaterialRecord* found = data.find(name);
+  if (found == nullptr) return load_material(vp_data, name);  // its message lists the rows
+  MaterialRecord record = *found;
+  for (const auto& [key, v] : values) {
+    const KeyInfo* info = nullptr;
+    for (const KeyInfo& k : kKeys)
+      if (k.name == key) info = &k;
+    if (info == nullptr)
+      return {
+          std::nullopt,
+          {{vp_data.string(), 0, key,
+            fmt::format("'{}' is not a VP_data key (the values replace keys of the row)", key)}}};
+    record.input[info->key] = v;
+  }
+  return make_material(record, std::nullopt);
 }
 
 }  // namespace
@@ -44,7 +72,14 @@ Material::Material(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
 
 std::optional<Material> Material::load(const std::filesystem::path& vp_data, std::string_view name,
                                        std::string* error) {
-  MaterialResult r = load_material(vp_data, name);
+  return load(vp_data, name, {}, error);
+}
+
+std::optional<Material> Material::load(const std::filesystem::path& vp_data, std::string_view name,
+                                       const std::vector<std::pair<std::string, double>>& values,
+                                       std::string* error) {
+  MaterialResult r =
+      values.empty() ? load_material(vp_data, name) : with_values(vp_data, name, values);
   if (!r.material) {
     if (error != nullptr) *error = format_all(r.errors);
     return std::nullopt;
@@ -115,6 +150,7 @@ CellResult Material::update(const CellInput& in, CeIsv& isv) const {
   CellResult out;
   out.ok = r.status == UpdateStatus::kOk;
   out.status = describe(r.status);
+  out.code = static_cast<int>(r.status);
   out.s = r.s;
   out.usm = r.usm;
   out.entropy_production = r.entropy_production;
@@ -136,7 +172,8 @@ std::vector<HugoniotPoint> Material::hugoniot(HugoniotKind kind, double p_min, d
              : eos::hugoniot(m.eos, start, p_min, p_max, n, m.options.levels.solver);
   std::vector<HugoniotPoint> out;
   for (const eos::HugoniotPoint& h : points) {
-    out.push_back({h.status == eos::EosStatus::kOk, h.p, h.rho, h.Us, h.up, h.T, h.e, h.theta});
+    out.push_back({h.status == eos::EosStatus::kOk, h.p, h.rho, h.Us, h.up, h.T, h.e, h.theta,
+                   h.rho2, static_cast<int>(h.status)});
   }
   return out;
 }

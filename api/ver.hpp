@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "isv/state.hpp"  // eos::MixtureIsv, CeIsv (generated from isv/table.hpp)
@@ -23,6 +24,7 @@ namespace ver::api {
 struct EosState {
   bool ok = false;
   std::string status;  // "ok" or what failed
+  int code = 0;        // the same as a number: 0 ok (docs/eos.md lists the EOS statuses)
   int iterations = 0;  // Newton iterations of the entropy solve
   double rho = 0.0;    // g/cm3
   double e = 0.0;      // specific internal energy, (km/s)^2, 0 at the reference state
@@ -31,8 +33,9 @@ struct EosState {
   double T = 0.0;      // temperature (T1 + T2)/2, K
   double cs = 0.0;     // frozen sound speed, km/s (0 when imaginary)
   double dp_drho_T = 0.0, dp_dT_rho = 0.0, de_drho_T = 0.0, de_dT_rho = 0.0;
-  double p_gas = 0.0, T_gas = 0.0;      // phase 1
-  double p_solid = 0.0, T_solid = 0.0;  // phase 2 (shear energy included)
+  double p_gas = 0.0, T_gas = 0.0;        // phase 1
+  double p_solid = 0.0, T_solid = 0.0;    // phase 2 (shear energy included)
+  double rho_gas = 0.0, rho_solid = 0.0;  // phase densities, g/cm3
 };
 
 /// Symmetric tensor, order 11, 22, 33, 12, 23, 31.
@@ -48,6 +51,7 @@ struct CellInput {
 struct CellResult {
   bool ok = false;
   std::string status;               // "ok" or what failed (the extra variables are unchanged)
+  int code = 0;                     // the same as a number: 0 ok (docs/update.md)
   Sym6 s{};                         // stress deviator at n+1, GPa
   double usm = 0.0;                 // uniaxial-strain modulus rho c_L^2 at n+1, GPa
   double entropy_production = 0.0;  // dS of eq. 20 over the step, (km/s)^2/K
@@ -59,7 +63,9 @@ enum class HugoniotKind { kMixture, kSolid };  // porous mixture in p-T equilibr
 struct HugoniotPoint {
   bool ok = false;
   double p = 0.0, rho = 0.0, Us = 0.0, up = 0.0, T = 0.0, e = 0.0;
-  double theta = 0.0;  // gas volume fraction behind the shock (0 for kSolid)
+  double theta = 0.0;      // gas volume fraction behind the shock (0 for kSolid)
+  double rho_solid = 0.0;  // solid phase density behind the shock, g/cm3
+  int code = 0;            // EOS status of the point as a number, 0 ok
 };
 
 class Material {
@@ -67,6 +73,12 @@ class Material {
   /// Reads `vp_data` (the whole file is checked) and builds material `name`
   /// (case-insensitive). nullopt and `error` (file, line, key) when it cannot.
   static std::optional<Material> load(const std::filesystem::path& vp_data, std::string_view name,
+                                      std::string* error = nullptr);
+  /// The same with `values` replacing keys of the row ({"PSI00", 300.0}: a calibration's trial
+  /// values) before the row is checked and its derived constants built; an unknown key is an
+  /// error.
+  static std::optional<Material> load(const std::filesystem::path& vp_data, std::string_view name,
+                                      const std::vector<std::pair<std::string, double>>& values,
                                       std::string* error = nullptr);
 
   const std::string& name() const;
