@@ -27,7 +27,7 @@ def test_params_and_values(sand):
     assert vm.material("SAND", VP, {"PSI00": 300.0}).params()["PSI00"] == 300.0
     with pytest.raises(ValueError, match="not a VP_data key"):
         vm.material("SAND", VP, {"PSI0": 1.0})
-    with pytest.raises(ValueError, match="no material"):
+    with pytest.raises(ValueError, match="'NOSUCH' is not in the file"):
         vm.material("NOSUCH", VP)
     assert vm.__version__.count(".") == 2
 
@@ -52,6 +52,71 @@ def test_hugoniot_obeys_the_jump_conditions(sand):
     np.testing.assert_allclose(rho0 * h["Us"], h["rho"] * (h["Us"] - h["up"]), rtol=1e-8)  # mass
     with pytest.raises(ValueError):
         vm.hugoniot(sand, "gas")
+
+
+def tool_rows(*args):
+    """The CSV rows of `ver point SAND ARGS -q` as dicts of floats."""
+    out = subprocess.run([CLI, "--vp-data", VP, "point", "SAND", *args, "-q"],
+                         capture_output=True, text=True, check=True).stdout
+    lines = [line for line in out.splitlines() if line]
+    names = lines[0].lstrip("#").strip().split(",")  # the header: "# step,segment,..."
+    data = [line for line in lines[1:] if not line.startswith("#")]
+    return [{k: float(v) for k, v in row.items()}
+            for row in csv.DictReader(io.StringIO("\n".join(data)), fieldnames=names)]
+
+
+def assert_rows_match(p, rows):
+    """Every row of the module's path equals the tool's, to the CSV's printed digits."""
+    assert len(rows) == len(p)
+    for field, column in (("t", "t_s"), ("rho", "rho_g_cm3"), ("e", "e_kJ_g"), ("p", "p_GPa"),
+                          ("sigma11", "sigma11_GPa"), ("sigma22", "sigma22_GPa"),
+                          ("sigma33", "sigma33_GPa"), ("theta", "theta"), ("T1", "T1_K"),
+                          ("T2", "T2_K"), ("eps11", "eps11"), ("D11", "D11_1_s"),
+                          ("segment", "segment")):
+        np.testing.assert_allclose(p[field], [r[column] for r in rows], rtol=1e-12, atol=1e-300,
+                                   err_msg=field)
+
+
+@pytest.mark.parametrize("kind,args,tool", [
+    ("hydrostatic", dict(rate=1e4, to_density=0.6), ["--hydrostatic", "--rate", "1e4",
+                                                     "--to-density", "0.6"]),
+    ("uniaxial_stress", dict(rate=1e3, to_strain=-0.01), ["--uniaxial-stress", "--rate", "1e3",
+                                                         "--to-strain", "-0.01"]),
+    ("constant_pressure", dict(pressure=0.2, ramp=1e-6, duration=5e-6),
+     ["--constant-pressure", "--pressure", "0.2", "--ramp", "1e-6", "--duration", "5e-6"]),
+    ("uniaxial_strain", dict(rate=-1e5, duration=2e-6), ["--uniaxial-strain", "--rate", "-1e5",
+                                                         "--duration", "2e-6"]),
+])
+def test_every_segment_kind_matches_the_tool(sand, kind, args, tool):
+    p = vm.point_segment(sand, kind, **args)
+    assert p["segment"][0] == 0 and (p["segment"][1:] == 1).all() and (np.diff(p["t"]) > 0).all()
+    if kind == "hydrostatic":  # D = diag(d, d, d): no deviator
+        np.testing.assert_allclose(p["sigma22"], p["sigma11"], rtol=1e-10)
+    if kind == "uniaxial_stress":  # the lateral stress solved to zero
+        assert np.abs(p["sigma22"][1:]).max() <= 1e-8 * np.abs(p["sigma11"]).max()
+    if kind == "constant_pressure":
+        assert p["p"][-1] == pytest.approx(0.2, rel=1e-8)
+    if not CLI:
+        pytest.skip("VER_CLI not set")
+    assert_rows_match(p, tool_rows(*tool))
+
+
+def test_path_text_file_and_settings_match_the_tool(sand):
+    path = os.path.join(SRC, "data", "paths", "hydrostatic.path")
+    from_file = vm.point_path(sand, file=path, settings={"dt": "1e-7", "heat": "adiabatic"})
+    with open(path) as f:
+        from_text = vm.point_path(sand, text=f.read(), settings={"dt": "1e-7", "heat": "adiabatic"})
+    assert set(from_file["segment"]) == {0, 1, 2}
+    np.testing.assert_array_equal(from_file, from_text)
+    with pytest.raises(ValueError, match="not a path setting"):
+        vm.point_path(sand, file=path, settings={"tolerence": "1e-3"})
+    with pytest.raises(ValueError, match="<text>:1"):
+        vm.point_path(sand, text="hydrostatic rate = 1e4\n")
+    with pytest.raises(ValueError, match="not a path kind"):
+        vm.point_segment(sand, "biaxial", rate=1.0, duration=1.0)
+    if not CLI:
+        pytest.skip("VER_CLI not set")
+    assert_rows_match(from_file, tool_rows("--path", path, "--dt", "1e-7", "--heat", "adiabatic"))
 
 
 def test_uniaxial_strain_matches_the_tool(sand):
@@ -82,6 +147,38 @@ def test_update_cell_compresses_and_produces_entropy(sand):
     assert 0 < r["theta"] < sand_theta0(sand)  # compaction closes pores
     bad = vm.update_cell(sand, D=[0, 0, 0, 0, 0, 0], dt=-1.0, rho_new=0.4)
     assert bad["status"] == 1  # kBadInput
+
+
+def test_update_cell_chains_from_a_state(sand):
+    # N single updates, each from the state the previous one returned (with the host's density
+    # store rho_old = rho_new), equal the library's own N-step loop bit for bit.
+    n, rate, dt = 40, 1e5, 1e-8
+    D = [-rate, 0, 0, 0, 0, 0]
+    rho = 0.4 * np.exp(rate * dt * np.arange(1, n + 1))
+    start = vm.initial_state(sand)
+    p_old = start["p"] + 0.05 * np.arange(n) / n  # a rising pressure at n, GPa
+    state, s, production = start, [], []
+    for i in range(n):
+        r = vm.update_cell(sand, D, dt, rho[i], state=state, p_old=p_old[i])
+        assert r["status"] == 0, r["message"]
+        state = dict(r["state"], rho_old=rho[i])
+        s.append(r["s"])
+        production.append(r["entropy_production"])
+    steps = vm.update_cell_steps(sand, D, dt, rho, p_old)
+    assert steps["failed"] == -1
+    np.testing.assert_array_equal(np.array(s), steps["s"])
+    np.testing.assert_array_equal(production, steps["entropy_production"])
+    for key, value in steps["state"].items():
+        np.testing.assert_array_equal(state[key], value, err_msg=key)
+    assert state["theta"] < start["theta"]  # the chain moved the state (compaction)
+    # The first call without a state starts from the reference state at its pressure.
+    first = vm.update_cell(sand, D, dt, rho[0])
+    again = vm.update_cell(sand, D, dt, rho[0], state=start, p_old=start["p"])
+    np.testing.assert_array_equal(first["s"], again["s"])
+    with pytest.raises(ValueError, match="p_old"):
+        vm.update_cell(sand, D, dt, rho[0], state=start)
+    with pytest.raises(ValueError, match="state needs 'c'"):
+        vm.update_cell(sand, D, dt, rho[0], state={"e": [0] * 5}, p_old=0.0)
 
 
 def sand_theta0(m):

@@ -1,6 +1,7 @@
 """ver_model: the VER two-phase porous material model from Python.
 
-Calls the library's C++ API (not the `ver` tool). Model units: g/cm3, kJ/g = (km/s)^2, K,
+Calls the library's public C++ API (api/ver.hpp) and the material-point driver (not the `ver`
+tool). Model units: g/cm3, kJ/g = (km/s)^2, K,
 GPa, km/s; times in s. Functions return NumPy structured arrays with named fields (units in
 each docstring):
 
@@ -11,13 +12,20 @@ each docstring):
     s["p"], s["T1"], s["T2"]
     h = vm.hugoniot(sand, "pte", pmax=10.0)             # p, rho, Us, up, T, theta, e, rho2
     path = vm.uniaxial_strain(sand, rate=1e5, to_density=2.0)   # t, rho, p, sigma11, theta
+    hyd = vm.point_segment(sand, "hydrostatic", rate=1e5, to_density=1.0)
+    cp = vm.point_segment(sand, "constant_pressure", pressure=0.1, duration=1e-5, ramp=1e-6)
+    many = vm.point_path(sand, text="uniaxial_strain rate = 1e5 density = 1.0\n"
+                                    "uniaxial_strain rate = 1e5 density = 0.8\n")
     cell = vm.update_cell(sand, D=[-1e5, 0, 0, 0, 0, 0], dt=1e-8, rho_new=0.4 * (1 + 1e-3))
+    nxt = vm.update_cell(sand, D=[-1e5, 0, 0, 0, 0, 0], dt=1e-8, rho_new=0.4 * (1 + 2e-3),
+                         state=cell["state"], p_old=P_N)  # P_N: the pressure at n (GPa)
 """
 import os
 
 import numpy as np
 
-from ._core import (Material, __version__, commit, hugoniot, uniaxial_strain, update_cell,  # noqa: F401,E501
+from ._core import (Material, __version__, commit, hugoniot, initial_state,  # noqa: F401
+                    point_path, point_segment, update_cell, update_cell_steps,
                     eos_energy as _eos_energy, eos_temperature as _eos_temperature)
 
 
@@ -43,3 +51,11 @@ def eos_temperature(material, rho, T, theta=None, chi=None, c=None):
     r, x = np.broadcast_arrays(np.asarray(rho, float), np.asarray(T, float))
     out = _eos_temperature(material, r.ravel(), x.ravel(), theta, chi, c)
     return out.reshape(r.shape)
+
+
+def uniaxial_strain(material, rate, to_density, tolerance=1e-4):
+    """The material point under uniaxial strain at `rate` (1/s, > 0) to `to_density` (g/cm3),
+    as `ver point --uniaxial-strain` (docs/point.md); the rows of point_segment: t s, rho
+    g/cm3, e kJ/g, p GPa, sigma11 GPa (tension positive), theta, T1 T2 K, ..."""
+    return point_segment(material, "uniaxial_strain", rate=rate, to_density=to_density,
+                         settings={"tolerance": repr(float(tolerance))})
