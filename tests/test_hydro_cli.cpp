@@ -1,5 +1,6 @@
 // `ver run` end to end: the outputs of a run (profiles, tracers, summary), exit codes, a deck
 // error naming file, line and keyword, --stop-cycle / --resume, --mode and --cells.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -71,6 +72,11 @@ TEST(HydroCli, DeckErrorNamesFileLineKeyword) {
   EXPECT_NE(r.out.find("bad.in:3: keyword 'cfl': 2 is outside the allowed range (0, 0.9]"),
             std::string::npos)
       << r.out;
+  // Every error of the deck in one run, one per line: the missing blocks too.
+  for (const char* block : {"mesh", "eos", "diatom"})
+    EXPECT_NE(r.out.find(fmt::format("bad.in: keyword '{}': required block is missing", block)),
+              std::string::npos)
+        << r.out;
   const Result missing = run("run " + (d / "none.in").string());
   EXPECT_EQ(missing.code, 1);
   EXPECT_NE(missing.out.find("cannot open the deck file"), std::string::npos);
