@@ -32,6 +32,18 @@ Result run(const std::string& args) {
   return ver::test::run_cli(args);
 }
 
+/// The exit code and the merged output of a shell command (the plot scripts).
+Result shell(const std::string& command) {
+  Result r{0, ""};
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return {-1, "popen failed"};
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
 fs::path dir(const std::string& name) {
   return ver::test::fresh_dir("run_folder_", name);
 }
@@ -94,7 +106,7 @@ TEST(RunFolder, ReuseIsRefusedAndForceClearsOnlyRunFiles) {
   EXPECT_EQ(slurp(d / "notes.txt"), "mine\n");  // not a run file: kept
 }
 
-TEST(RunFolder, ShockRefusesAFolderMixingTwoRuns) {
+TEST(RunFolder, ShockAndThePlotRefuseAFolderMixingTwoRuns) {
   const fs::path a = dir("mixed_a"), b = dir("mixed_b");
   ASSERT_EQ(run("run " + kSand + " --out " + a.string() + " --cells 100 --quiet").code, 0);
   ASSERT_EQ(run("run " + kSand + " --out " + b.string() + " --cells 120 --quiet").code, 0);
@@ -108,6 +120,21 @@ TEST(RunFolder, ShockRefusesAFolderMixingTwoRuns) {
       std::string::npos)
       << mixed.out;
   EXPECT_NE(mixed.out.find("mixes two runs"), std::string::npos) << mixed.out;
+  // The plot script checks the same way (tools/run_folder.py, which plot_series.py shares):
+  // refused, nothing drawn.
+  const Result plot = shell(fmt::format("/usr/bin/python3 {}/tools/plot_run.py {} --out {}",
+                                        VER_SOURCE_DIR, a.string(), (a / "mixed.png").string()));
+  EXPECT_EQ(plot.code, 1) << plot.out;
+  EXPECT_NE(
+      plot.out.find("profile_0002.csv: belongs to run " + summary(b)["run_id"].get<std::string>()),
+      std::string::npos)
+      << plot.out;
+  EXPECT_FALSE(fs::exists(a / "mixed.png"));
+  ASSERT_EQ(shell(fmt::format("/usr/bin/python3 {}/tools/plot_run.py {} --out {}", VER_SOURCE_DIR,
+                              b.string(), (b / "run.png").string()))
+                .code,
+            0);  // a folder of one run is drawn
+  EXPECT_TRUE(fs::exists(b / "run.png"));
   fs::remove(b / "summary.json");
   const Result none = run("shock " + b.string());
   EXPECT_EQ(none.code, 1);
