@@ -344,6 +344,20 @@ TEST(RunFolder, RangeWarningInTheSummaryOnceAndNotForAShippedDeck) {
   EXPECT_NE(r.out.find("warning: material sand, cell "), std::string::npos);
 }
 
+TEST(RunFolder, NoRangeWarningForTheFastestShippedDecks) {
+  // The 9 km/s deck of each family at its own resolution: the highest pressures and
+  // temperatures of the shipped decks (the slower decks of a family stay below them; the
+  // Lagrangian flyer is the same set-up in the other mode, sod.in has no VER material).
+  for (const char* name : {"plate_9kms", "flyer_9kms", "palpha_plate_9kms"}) {
+    const fs::path d = dir(std::string("shipped_") + name);
+    const Result r =
+        run(fmt::format("run {}/decks/{}.in --out {} --quiet", VER_DATA_DIR, name, d.string()));
+    ASSERT_EQ(r.code, 0) << name << ": " << r.out;
+    EXPECT_TRUE(summary(d)["range_warnings"].empty()) << name << ": " << summary(d).dump(1);
+    EXPECT_EQ(r.out.find("warning"), std::string::npos) << name << ": " << r.out;
+  }
+}
+
 TEST(RunFolder, ShockSaysWhatToChangeOnACoarseMesh) {
   const fs::path d = dir("coarse");
   // 48 cells: the shocked layer of the last profile is too coarse to hold a pure core cell
