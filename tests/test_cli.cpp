@@ -218,6 +218,37 @@ TEST(Cli, RangeWarningsOnceOutsideTheFittedRange) {
   }
 }
 
+TEST(Cli, PointWarnsOnceWhereThePathLeavesTheFittedRange) {
+  REQUIRE_CLI();
+  // Hydrostatic compression of the sand to 5.2 g/cm3: p passes 60 GPa, then the solid
+  // compression passes 1.9; each is said once (with its row), the run still succeeds.
+  const CliRun r = ver("point SAND --hydrostatic --rate 1e5 --to-density 5.2 -q");
+  EXPECT_EQ(r.code, 0) << r.err;
+  for (const char* limit : {"(p <= 60 GPa", "(rho2 / rho0s <= 1.9"}) {
+    const std::string text = std::string("is outside the range the model was fitted for ") + limit;
+    ASSERT_NE(r.err.find(text), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find(text), r.err.rfind(text)) << "said twice: " << r.err;
+  }
+  EXPECT_NE(r.err.find("ver point: warning: row "), std::string::npos) << r.err;
+  EXPECT_FALSE(r.out.empty());  // the rows are written
+}
+
+TEST(Cli, AnOutputThatCannotBeWrittenExitsWithFourInPointAndRun) {
+  // The two subcommands that write files (the others print to stdout); the issue saw 2 and 1.
+  REQUIRE_CLI();
+  const CliRun point =
+      ver("point SAND --uniaxial-strain --rate 1e5 --to-density 1.0 -q -o /nonexistent/p.csv");
+  EXPECT_EQ(point.code, 4) << point.err;
+  EXPECT_NE(point.err.find("cannot write '/nonexistent/p.csv'"), std::string::npos) << point.err;
+  const std::filesystem::path file = std::filesystem::path(testing::TempDir()) / "cli_a_file";
+  std::ofstream(file) << "not a folder\n";
+  const CliRun run =
+      ver("run " VER_DATA_DIR "/decks/sod.in --cells 20 --quiet --out " + (file / "run").string());
+  EXPECT_EQ(run.code, 4) << run.out << run.err;
+  EXPECT_NE((run.out + run.err).find("cannot create the output folder"), std::string::npos)
+      << run.out << run.err;
+}
+
 TEST(Cli, HelpListsTheExitCodes) {
   REQUIRE_CLI();
   const CliRun run = ver("--help");

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tests/test_hydro_support.hpp"
@@ -212,6 +213,44 @@ fs::path interrupt_deck(const fs::path& d) {
   return deck;
 }
 
+/// Runs `ver run DECK --out OUT` in a child and sends it `signal` mid-run; returns the child's
+/// exit code (-1 when it did not exit) and its output.
+std::pair<int, std::string> interrupted_run(const fs::path& deck, const fs::path& out, int signal) {
+  // The child writes a progress line per cycle into a pipe of one page that this test reads
+  // only after the signal: the child blocks after a few dozen cycles, so the signal reaches it
+  // mid-run whatever the machine's speed.
+  int fds[2];
+  if (pipe(fds) != 0) return {-1, "pipe failed"};
+  fcntl(fds[0], F_SETPIPE_SZ, 4096);
+  const pid_t child = fork();
+  if (child < 0) return {-1, "fork failed"};
+  if (child == 0) {
+    dup2(fds[1], STDOUT_FILENO);
+    dup2(fds[1], STDERR_FILENO);
+    close(fds[0]);
+    close(fds[1]);
+    const std::string out_path = out.string(), deck_path = deck.string();
+    execl(VER_CLI_PATH, VER_CLI_PATH, "run", deck_path.c_str(), "--out", out_path.c_str(),
+          "--no-bar", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(fds[1]);
+  std::string log;
+  std::array<char, 256> buf{};
+  while (log.find("run id") == std::string::npos) {  // the handler is installed by then
+    const ssize_t n = read(fds[0], buf.data(), buf.size());
+    if (n <= 0) break;
+    log.append(buf.data(), static_cast<std::size_t>(n));
+  }
+  kill(child, signal);
+  for (ssize_t n; (n = read(fds[0], buf.data(), buf.size())) > 0;)
+    log.append(buf.data(), static_cast<std::size_t>(n));
+  close(fds[0]);
+  int status = 0;
+  if (waitpid(child, &status, 0) != child || !WIFEXITED(status)) return {-1, log};
+  return {WEXITSTATUS(status), log};
+}
+
 TEST(RunFolder, SigintWritesADumpAndTheResumedRunEqualsTheUninterruptedOne) {
   const fs::path d = dir("sigint");
   const fs::path deck = interrupt_deck(d);
@@ -220,40 +259,8 @@ TEST(RunFolder, SigintWritesADumpAndTheResumedRunEqualsTheUninterruptedOne) {
   const long cycles = summary(whole)["cycles"];
   ASSERT_GT(cycles, 300);
 
-  // The child writes a progress line per cycle into a pipe of one page that this test reads
-  // only after the signal: the child blocks after a few dozen cycles, so the signal reaches it
-  // mid-run whatever the machine's speed.
-  int fds[2];
-  ASSERT_EQ(pipe(fds), 0);
-  fcntl(fds[0], F_SETPIPE_SZ, 4096);
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    dup2(fds[1], STDOUT_FILENO);
-    dup2(fds[1], STDERR_FILENO);
-    close(fds[0]);
-    close(fds[1]);
-    const std::string out = cut.string(), deck_path = deck.string();
-    execl(VER_CLI_PATH, VER_CLI_PATH, "run", deck_path.c_str(), "--out", out.c_str(), "--no-bar",
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  close(fds[1]);
-  std::string log;
-  std::array<char, 256> buf{};
-  while (log.find("run id") == std::string::npos) {  // the handler is installed by then
-    const ssize_t n = read(fds[0], buf.data(), buf.size());
-    ASSERT_GT(n, 0) << log;
-    log.append(buf.data(), static_cast<std::size_t>(n));
-  }
-  kill(child, SIGINT);
-  for (ssize_t n; (n = read(fds[0], buf.data(), buf.size())) > 0;)
-    log.append(buf.data(), static_cast<std::size_t>(n));
-  close(fds[0]);
-  int status = 0;
-  ASSERT_EQ(waitpid(child, &status, 0), child);
-  ASSERT_TRUE(WIFEXITED(status)) << log;
-  EXPECT_EQ(WEXITSTATUS(status), 5) << log;
+  const auto [code, log] = interrupted_run(deck, cut, SIGINT);
+  EXPECT_EQ(code, 5) << log;
   EXPECT_NE(log.find("interrupted by signal 2"), std::string::npos) << log;
 
   const nlohmann::json s = summary(cut);
@@ -270,6 +277,22 @@ TEST(RunFolder, SigintWritesADumpAndTheResumedRunEqualsTheUninterruptedOne) {
   EXPECT_EQ(expect_same_outputs(whole, cut), 6);  // t = 0, 5 edits at 0.04 s
   EXPECT_EQ(ver::test::without_clock(slurp(whole / "summary.json")),
             ver::test::without_clock(slurp(cut / "summary.json")));
+}
+
+TEST(RunFolder, SigtermIsAnInterruptToo) {
+  const fs::path d = dir("sigterm");
+  const fs::path deck = interrupt_deck(d), cut = d / "cut";
+  const auto [code, log] = interrupted_run(deck, cut, SIGTERM);
+  EXPECT_EQ(code, 5) << log;
+  EXPECT_NE(log.find("interrupted by signal 15"), std::string::npos) << log;
+  const nlohmann::json s = summary(cut);
+  EXPECT_EQ(s["status"], "interrupted");
+  const fs::path dump = s["resume_dump"].get<std::string>();
+  ASSERT_TRUE(fs::exists(dump)) << dump;
+  const Result resumed = run("run " + deck.string() + " --out " + cut.string() + " --quiet " +
+                             "--resume " + dump.string());
+  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  EXPECT_EQ(summary(cut)["status"], "completed");
 }
 
 TEST(RunFolder, ForcedResumeIntoAnotherRunsFolderKeepsNoneOfItsProfiles) {
