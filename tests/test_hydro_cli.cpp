@@ -138,7 +138,7 @@ TEST(HydroCli, RepeatedKeysAreErrorsEverywhere) {
   EXPECT_EQ(deck_error("control\n tstop = 1\nendcontrol\n" + kTail), "");
 }
 
-TEST(HydroCli, OneErrorPerBlockInOnePass) {
+TEST(HydroCli, ErrorsOfSeveralBlocksInOnePass) {
   std::string bad = kTail;
   bad.replace(bad.find("cells = 10"), 10, "cells = -3");
   bad.replace(bad.find("mat1 ideal air"), 14, "mat1 sesame air");
