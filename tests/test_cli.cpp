@@ -25,13 +25,12 @@ struct CliRun {
   std::string err;
 };
 
-/// Runs `ver --vp-data <project VP_data> ARGS`, capturing stdout, stderr and the exit code.
-CliRun ver(const std::string& args) {
+/// Runs `ver ARGS`, capturing stdout, stderr and the exit code.
+CliRun ver_raw(const std::string& args) {
 #ifdef VER_CLI_PATH
   const std::filesystem::path err_file =
       std::filesystem::temp_directory_path() / fmt::format("ver_test_cli_{}.err", ::getpid());
-  const std::string command = fmt::format("'{}' --vp-data '{}' {} 2>'{}'", VER_CLI_PATH,
-                                          VER_DATA_DIR "/VP_data", args, err_file.string());
+  const std::string command = fmt::format("'{}' {} 2>'{}'", VER_CLI_PATH, args, err_file.string());
   CliRun run;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) return run;
@@ -48,6 +47,11 @@ CliRun ver(const std::string& args) {
   (void)args;
   return {};
 #endif
+}
+
+/// Runs `ver --vp-data <project VP_data> ARGS`.
+CliRun ver(const std::string& args) {
+  return ver_raw(fmt::format("--vp-data '{}' {}", VER_DATA_DIR "/VP_data", args));
 }
 
 #ifdef VER_CLI_PATH
@@ -247,6 +251,22 @@ TEST(Cli, AnOutputThatCannotBeWrittenExitsWithFourInPointAndRun) {
   EXPECT_EQ(run.code, 4) << run.out << run.err;
   EXPECT_NE((run.out + run.err).find("cannot create the output folder"), std::string::npos)
       << run.out << run.err;
+}
+
+TEST(Cli, VpDataAfterEverySubcommand) {
+  // run and shock: tests/test_hydro_cli.cpp (VpDataAfterTheSubcommand).
+  REQUIRE_CLI();
+  const std::string vp = VER_DATA_DIR "/VP_data";
+  for (const char* command :
+       {"params SAND", "eos SAND --rho 0.4 -T 300", "hugoniot SAND --kind pte --points 3",
+        "point SAND --uniaxial-strain --rate 1e5 --to-density 0.5 -q"}) {
+    SCOPED_TRACE(command);
+    EXPECT_EQ(ver_raw(fmt::format("{} --vp-data '{}'", command, vp)).code, 0);
+    const CliRun missing = ver_raw(fmt::format("{} --vp-data /nonexistent/VP_data", command));
+    EXPECT_EQ(missing.code, 1) << missing.err;  // the file after the subcommand is the one read
+    EXPECT_NE(missing.err.find("/nonexistent/VP_data"), std::string::npos) << missing.err;
+    EXPECT_EQ(ver_raw(fmt::format("--vp-data '{}' {} --vp-data '{}'", vp, command, vp)).code, 2);
+  }
 }
 
 TEST(Cli, HelpListsTheExitCodes) {
