@@ -1,8 +1,8 @@
 # `cmake --install` into an empty prefix installs the public headers (the generated ABI header
 # and Fortran module, the C++ API and the generated views it uses), the libraries, their CMake
 # package files, the VP_data file, the `ver` tool and the Python module `ver_model` (where
-# pybind11 was found; it then imports from the prefix alone), and nothing else; the installed header
-# and module are byte for byte the files the build generated.
+# pybind11 was found; it then imports from the prefix alone), and nothing else; the installed
+# header and module are byte for byte the files the build generated.
 # Arguments: VER_BUILD_DIR, WORK_DIR.
 file(REMOVE_RECURSE "${WORK_DIR}")
 execute_process(COMMAND ${CMAKE_COMMAND} --install "${VER_BUILD_DIR}" --prefix "${WORK_DIR}"
