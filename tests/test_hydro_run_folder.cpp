@@ -15,6 +15,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tests/test_hydro_support.hpp"
@@ -30,6 +31,18 @@ using Result = ver::test::CliResult;
 
 Result run(const std::string& args) {
   return ver::test::run_cli(args);
+}
+
+/// The exit code and the merged output of a shell command (the plot scripts).
+Result shell(const std::string& command) {
+  Result r{0, ""};
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return {-1, "popen failed"};
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
 }
 
 fs::path dir(const std::string& name) {
@@ -94,7 +107,7 @@ TEST(RunFolder, ReuseIsRefusedAndForceClearsOnlyRunFiles) {
   EXPECT_EQ(slurp(d / "notes.txt"), "mine\n");  // not a run file: kept
 }
 
-TEST(RunFolder, ShockRefusesAFolderMixingTwoRuns) {
+TEST(RunFolder, ShockAndThePlotRefuseAFolderMixingTwoRuns) {
   const fs::path a = dir("mixed_a"), b = dir("mixed_b");
   ASSERT_EQ(run("run " + kSand + " --out " + a.string() + " --cells 100 --quiet").code, 0);
   ASSERT_EQ(run("run " + kSand + " --out " + b.string() + " --cells 120 --quiet").code, 0);
@@ -108,6 +121,21 @@ TEST(RunFolder, ShockRefusesAFolderMixingTwoRuns) {
       std::string::npos)
       << mixed.out;
   EXPECT_NE(mixed.out.find("mixes two runs"), std::string::npos) << mixed.out;
+  // The plot script checks the same way (tools/run_folder.py, which plot_series.py shares):
+  // refused, nothing drawn.
+  const Result plot = shell(fmt::format("/usr/bin/python3 {}/tools/plot_run.py {} --out {}",
+                                        VER_SOURCE_DIR, a.string(), (a / "mixed.png").string()));
+  EXPECT_EQ(plot.code, 1) << plot.out;
+  EXPECT_NE(
+      plot.out.find("profile_0002.csv: belongs to run " + summary(b)["run_id"].get<std::string>()),
+      std::string::npos)
+      << plot.out;
+  EXPECT_FALSE(fs::exists(a / "mixed.png"));
+  ASSERT_EQ(shell(fmt::format("/usr/bin/python3 {}/tools/plot_run.py {} --out {}", VER_SOURCE_DIR,
+                              b.string(), (b / "run.png").string()))
+                .code,
+            0);  // a folder of one run is drawn
+  EXPECT_TRUE(fs::exists(b / "run.png"));
   fs::remove(b / "summary.json");
   const Result none = run("shock " + b.string());
   EXPECT_EQ(none.code, 1);
@@ -185,6 +213,44 @@ fs::path interrupt_deck(const fs::path& d) {
   return deck;
 }
 
+/// Runs `ver run DECK --out OUT` in a child and sends it `signal` mid-run; returns the child's
+/// exit code (-1 when it did not exit) and its output.
+std::pair<int, std::string> interrupted_run(const fs::path& deck, const fs::path& out, int signal) {
+  // The child writes a progress line per cycle into a pipe of one page that this test reads
+  // only after the signal: the child blocks after a few dozen cycles, so the signal reaches it
+  // mid-run whatever the machine's speed.
+  int fds[2];
+  if (pipe(fds) != 0) return {-1, "pipe failed"};
+  fcntl(fds[0], F_SETPIPE_SZ, 4096);
+  const pid_t child = fork();
+  if (child < 0) return {-1, "fork failed"};
+  if (child == 0) {
+    dup2(fds[1], STDOUT_FILENO);
+    dup2(fds[1], STDERR_FILENO);
+    close(fds[0]);
+    close(fds[1]);
+    const std::string out_path = out.string(), deck_path = deck.string();
+    execl(VER_CLI_PATH, VER_CLI_PATH, "run", deck_path.c_str(), "--out", out_path.c_str(),
+          "--no-bar", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(fds[1]);
+  std::string log;
+  std::array<char, 256> buf{};
+  while (log.find("run id") == std::string::npos) {  // the handler is installed by then
+    const ssize_t n = read(fds[0], buf.data(), buf.size());
+    if (n <= 0) break;
+    log.append(buf.data(), static_cast<std::size_t>(n));
+  }
+  kill(child, signal);
+  for (ssize_t n; (n = read(fds[0], buf.data(), buf.size())) > 0;)
+    log.append(buf.data(), static_cast<std::size_t>(n));
+  close(fds[0]);
+  int status = 0;
+  if (waitpid(child, &status, 0) != child || !WIFEXITED(status)) return {-1, log};
+  return {WEXITSTATUS(status), log};
+}
+
 TEST(RunFolder, SigintWritesADumpAndTheResumedRunEqualsTheUninterruptedOne) {
   const fs::path d = dir("sigint");
   const fs::path deck = interrupt_deck(d);
@@ -193,40 +259,8 @@ TEST(RunFolder, SigintWritesADumpAndTheResumedRunEqualsTheUninterruptedOne) {
   const long cycles = summary(whole)["cycles"];
   ASSERT_GT(cycles, 300);
 
-  // The child writes a progress line per cycle into a pipe of one page that this test reads
-  // only after the signal: the child blocks after a few dozen cycles, so the signal reaches it
-  // mid-run whatever the machine's speed.
-  int fds[2];
-  ASSERT_EQ(pipe(fds), 0);
-  fcntl(fds[0], F_SETPIPE_SZ, 4096);
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    dup2(fds[1], STDOUT_FILENO);
-    dup2(fds[1], STDERR_FILENO);
-    close(fds[0]);
-    close(fds[1]);
-    const std::string out = cut.string(), deck_path = deck.string();
-    execl(VER_CLI_PATH, VER_CLI_PATH, "run", deck_path.c_str(), "--out", out.c_str(), "--no-bar",
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  close(fds[1]);
-  std::string log;
-  std::array<char, 256> buf{};
-  while (log.find("run id") == std::string::npos) {  // the handler is installed by then
-    const ssize_t n = read(fds[0], buf.data(), buf.size());
-    ASSERT_GT(n, 0) << log;
-    log.append(buf.data(), static_cast<std::size_t>(n));
-  }
-  kill(child, SIGINT);
-  for (ssize_t n; (n = read(fds[0], buf.data(), buf.size())) > 0;)
-    log.append(buf.data(), static_cast<std::size_t>(n));
-  close(fds[0]);
-  int status = 0;
-  ASSERT_EQ(waitpid(child, &status, 0), child);
-  ASSERT_TRUE(WIFEXITED(status)) << log;
-  EXPECT_EQ(WEXITSTATUS(status), 5) << log;
+  const auto [code, log] = interrupted_run(deck, cut, SIGINT);
+  EXPECT_EQ(code, 5) << log;
   EXPECT_NE(log.find("interrupted by signal 2"), std::string::npos) << log;
 
   const nlohmann::json s = summary(cut);
@@ -243,6 +277,22 @@ TEST(RunFolder, SigintWritesADumpAndTheResumedRunEqualsTheUninterruptedOne) {
   EXPECT_EQ(expect_same_outputs(whole, cut), 6);  // t = 0, 5 edits at 0.04 s
   EXPECT_EQ(ver::test::without_clock(slurp(whole / "summary.json")),
             ver::test::without_clock(slurp(cut / "summary.json")));
+}
+
+TEST(RunFolder, SigtermIsAnInterruptToo) {
+  const fs::path d = dir("sigterm");
+  const fs::path deck = interrupt_deck(d), cut = d / "cut";
+  const auto [code, log] = interrupted_run(deck, cut, SIGTERM);
+  EXPECT_EQ(code, 5) << log;
+  EXPECT_NE(log.find("interrupted by signal 15"), std::string::npos) << log;
+  const nlohmann::json s = summary(cut);
+  EXPECT_EQ(s["status"], "interrupted");
+  const fs::path dump = s["resume_dump"].get<std::string>();
+  ASSERT_TRUE(fs::exists(dump)) << dump;
+  const Result resumed = run("run " + deck.string() + " --out " + cut.string() + " --quiet " +
+                             "--resume " + dump.string());
+  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  EXPECT_EQ(summary(cut)["status"], "completed");
 }
 
 TEST(RunFolder, ForcedResumeIntoAnotherRunsFolderKeepsNoneOfItsProfiles) {
@@ -315,6 +365,20 @@ TEST(RunFolder, RangeWarningInTheSummaryOnceAndNotForAShippedDeck) {
   for (const auto& line : w) said += std::string(line).find(limit) != std::string::npos;
   EXPECT_EQ(said, 1);  // once, though every later edit is above it too
   EXPECT_NE(r.out.find("warning: material sand, cell "), std::string::npos);
+}
+
+TEST(RunFolder, NoRangeWarningForTheFastestShippedDecks) {
+  // The 9 km/s deck of each family at its own resolution: the highest pressures and
+  // temperatures of the shipped decks (the slower decks of a family stay below them; the
+  // Lagrangian flyer is the same set-up in the other mode, sod.in has no VER material).
+  for (const char* name : {"plate_9kms", "flyer_9kms", "palpha_plate_9kms"}) {
+    const fs::path d = dir(std::string("shipped_") + name);
+    const Result r =
+        run(fmt::format("run {}/decks/{}.in --out {} --quiet", VER_DATA_DIR, name, d.string()));
+    ASSERT_EQ(r.code, 0) << name << ": " << r.out;
+    EXPECT_TRUE(summary(d)["range_warnings"].empty()) << name << ": " << summary(d).dump(1);
+    EXPECT_EQ(r.out.find("warning"), std::string::npos) << name << ": " << r.out;
+  }
 }
 
 TEST(RunFolder, ShockSaysWhatToChangeOnACoarseMesh) {

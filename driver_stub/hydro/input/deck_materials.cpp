@@ -27,9 +27,11 @@ int material_number(Cursor& in, std::string_view file, const Token& first) {
 
 }  // namespace
 
+// Every line is read (each_line): an error of one line is recorded and the next line read. The
+// keys after MODEL NAME are the kind's (material_kind.hpp); its first error ends that line.
 void parse_eos(std::string_view file, const Block& block, Deck& deck) {
-  for (const DeckLine& line : block.lines) {
-    Cursor in = Cursor::of_line(file, line);
+  each_line(block, [&](const DeckLine& line) {
+    Cursor in = Cursor::of_line(file, line, block.errors);
     const Token& first = in.next();
     if (first.lower.rfind("mat", 0) != 0)
       in.unknown(first, "eos", "mat<N> MODEL NAME [KEY = VALUE ...]");
@@ -51,18 +53,18 @@ void parse_eos(std::string_view file, const Block& block, Deck& deck) {
     e.model = e.kind->eos_models().front();
     e.keys = e.kind->read_eos(in, model, name, e.given);  // the kind reads its own keys
     deck.eos.push_back(std::move(e));
-  }
+  });
 }
 
 void parse_epdata(std::string_view file, const Block& block, Deck& deck) {
-  for (const DeckLine& line : block.lines) {
-    Cursor in = Cursor::of_line(file, line);
+  each_line(block, [&](const DeckLine& line) {
+    Cursor in = Cursor::of_line(file, line, block.errors);
     const Token& first = in.next();
     if (first.lower == "vpdata") {
       deck.vpdata = in.word(first).text;
       deck.vpdata_line = line.number;
       if (!in.done()) in.unknown(in.peek(), "epdata (vpdata)", "one path");
-      continue;
+      return;
     }
     if (first.lower != "matep") in.unknown(first, "epdata", "vpdata PATH, matep N MODEL NAME ...");
     EpEntry ep;
@@ -83,7 +85,7 @@ void parse_epdata(std::string_view file, const Block& block, Deck& deck) {
     ep.model = ep.kind->ep_models().front();
     ep.keys = ep.kind->read_ep(in, model, name, ep.given);  // the kind reads its own keys
     deck.ep.push_back(std::move(ep));
-  }
+  });
 }
 
 }  // namespace ver::hydro

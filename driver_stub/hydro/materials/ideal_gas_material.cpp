@@ -56,8 +56,7 @@ class IdealGasKind final : public MaterialKind {
                                                const Token& /*name*/,
                                                std::set<std::string>& given) const override {
     auto keys = std::make_shared<GasKeys>();
-    while (!in.done()) {
-      const Token& key = in.next();
+    in.each_key({"gamma", "cv"}, [&](const Token& key) {
       in.once(key, given, "this line");
       if (key.lower == "gamma") {
         keys->gas.gamma = in.number(key, {1.0, 5.0, true, false});
@@ -66,7 +65,7 @@ class IdealGasKind final : public MaterialKind {
       } else {
         in.unknown(key, "eos (ideal)", "GAMMA, CV (erg/(g eV))");
       }
-    }
+    });
     return keys;
   }
 

@@ -115,8 +115,7 @@ class MieGruneisenKind final : public MaterialKind {
                             name.text));
     auto keys = std::make_shared<MgKeys>();
     MieGruneisenParams& mg = keys->mg;
-    while (!in.done()) {
-      const Token& key = in.next();
+    in.each_key({"r0", "cs", "s1", "g0", "cv", "t0"}, [&](const Token& key) {
       in.once(key, given, "this line");
       if (key.lower == "r0") {
         mg.rho0 = in.number(key, kPositive);
@@ -133,7 +132,7 @@ class MieGruneisenKind final : public MaterialKind {
       } else {
         in.unknown(key, "eos (mgrun)", "R0 (g/cm3), CS (cm/s), S1, G0, CV (erg/(g eV)), T0 (eV)");
       }
-    }
+    });
     return keys;
   }
 
@@ -146,33 +145,33 @@ class MieGruneisenKind final : public MaterialKind {
                             name.text));
     auto keys = std::make_shared<SgKeys>();
     SteinbergGuinanParams& sg = keys->sg;
-    while (!in.done()) {
-      const Token& key = in.next();
-      in.once(key, given, "this line");
-      const std::string& k = key.lower;
-      if (k == "g0") {
-        sg.g0 = in.number(key, kPositive);
-      } else if (k == "y0") {
-        sg.y0 = in.number(key, {0.0, kInf});
-      } else if (k == "ymax") {
-        sg.ymax = in.number(key, {0.0, kInf});
-      } else if (k == "beta") {
-        sg.beta = in.number(key, {0.0, kInf});
-      } else if (k == "n") {
-        sg.n = in.number(key, {0.0, 1.0});
-      } else if (k == "a") {
-        sg.a = in.number(key, {0.0, kInf});
-      } else if (k == "b") {
-        sg.b = in.number(key, {0.0, kInf});
-      } else if (k == "epsi") {
-        sg.eps_i = in.number(key, {0.0, kInf});
-      } else if (k == "tmelt") {
-        sg.t_melt = in.number(key, kPositive);
-      } else {
-        in.unknown(key, "epdata (sg)",
-                   "G0, Y0, YMAX (dyn/cm2), BETA, N, A (cm2/dyn), B (1/eV), EPSI, TMELT (eV)");
-      }
-    }
+    in.each_key(
+        {"g0", "y0", "ymax", "beta", "n", "a", "b", "epsi", "tmelt"}, [&](const Token& key) {
+          in.once(key, given, "this line");
+          const std::string& k = key.lower;
+          if (k == "g0") {
+            sg.g0 = in.number(key, kPositive);
+          } else if (k == "y0") {
+            sg.y0 = in.number(key, {0.0, kInf});
+          } else if (k == "ymax") {
+            sg.ymax = in.number(key, {0.0, kInf});
+          } else if (k == "beta") {
+            sg.beta = in.number(key, {0.0, kInf});
+          } else if (k == "n") {
+            sg.n = in.number(key, {0.0, 1.0});
+          } else if (k == "a") {
+            sg.a = in.number(key, {0.0, kInf});
+          } else if (k == "b") {
+            sg.b = in.number(key, {0.0, kInf});
+          } else if (k == "epsi") {
+            sg.eps_i = in.number(key, {0.0, kInf});
+          } else if (k == "tmelt") {
+            sg.t_melt = in.number(key, kPositive);
+          } else {
+            in.unknown(key, "epdata (sg)",
+                       "G0, Y0, YMAX (dyn/cm2), BETA, N, A (cm2/dyn), B (1/eV), EPSI, TMELT (eV)");
+          }
+        });
     return keys;
   }
 

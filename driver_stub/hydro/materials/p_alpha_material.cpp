@@ -111,32 +111,29 @@ class PAlphaKind final : public MaterialKind {
                                                std::set<std::string>& given) const override {
     auto keys = std::make_shared<PAlphaKeys>();
     PAlphaParams& pa = keys->pa;
-    bool pe = false, ps = false, ce = false;
-    while (!in.done()) {
-      const Token& key = in.next();
+    const std::size_t before = in.errors();
+    in.each_key({"r0", "pe", "ps", "n", "ce"}, [&](const Token& key) {
       in.once(key, given, "this line");
       if (key.lower == "r0") {
         pa.r0 = in.number(key, kPositive);
       } else if (key.lower == "pe") {
         pa.pe = in.number(key, kPositive);
-        pe = true;
       } else if (key.lower == "ps") {
         pa.ps = in.number(key, kPositive);
-        ps = true;
       } else if (key.lower == "n") {
         pa.n = in.number(key, {0.0, 10.0, true, false});
       } else if (key.lower == "ce") {
         pa.ce = in.number(key, kPositive);
-        ce = true;
       } else {
         in.unknown(key, "eos (palpha)",
                    "R0 (g/cm3), PE, PS (dyn/cm2), N, CE (cm/s); the solid is the VP_data row "
                    "named after 'palpha'");
       }
-    }
-    if (!pe || !ps || !ce)
+    });
+    // a key given with a bad value is reported once, not again as missing (no cascade)
+    if (given.count("pe") == 0 || given.count("ps") == 0 || given.count("ce") == 0)
       deck_fail(in.file(), model.line, model.text, "the palpha line needs PE=, PS= and CE=");
-    if (!(pa.pe < pa.ps))
+    if (in.errors() == before && !(pa.pe < pa.ps))
       deck_fail(in.file(), model.line, "PS",
                 fmt::format("PS = {} must exceed PE = {} (dyn/cm2)", pa.ps, pa.pe));
     return keys;
@@ -146,8 +143,7 @@ class PAlphaKind final : public MaterialKind {
                                               const Token& /*name*/,
                                               std::set<std::string>& given) const override {
     auto keys = std::make_shared<VmKeys>();
-    while (!in.done()) {
-      const Token& key = in.next();
+    in.each_key({"g0", "y0"}, [&](const Token& key) {
       in.once(key, given, "this line");
       if (key.lower == "g0") {
         keys->vm.g0 = in.number(key, kPositive);
@@ -156,7 +152,7 @@ class PAlphaKind final : public MaterialKind {
       } else {
         in.unknown(key, "epdata (VM)", "G0, Y0 (dyn/cm2, the solid's; scaled by 1/alpha)");
       }
-    }
+    });
     return keys;
   }
 

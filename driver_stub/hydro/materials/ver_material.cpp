@@ -161,27 +161,24 @@ class VerKind final : public MaterialKind {
                                                std::set<std::string>& given) const override {
     auto keys = std::make_shared<VeKeys>();
     VeParams& ve = keys->ve;
-    bool r0 = false, t0 = false, cv = false;
-    while (!in.done()) {
-      const Token& key = in.next();
+    const std::size_t before = in.errors();
+    in.each_key({"r0", "t0", "cv"}, [&](const Token& key) {
       in.once(key, given, "this line");
       if (key.lower == "r0") {
         ve.r0 = in.number(key, kPositive);
-        r0 = true;
       } else if (key.lower == "t0") {
         ve.t0 = in.number(key, kPositive);
-        t0 = true;
       } else if (key.lower == "cv") {
         ve.cv = in.number(key, kPositive);
-        cv = true;
       } else {
         in.unknown(key, "eos (ve)",
                    "R0 (rho0), T0 (the gas density rho0g, not a temperature), CV (rho0s), g/cm3");
       }
-    }
-    if (!r0 || !t0 || !cv)
+    });
+    // a key given with a bad value is reported once, not again as missing (no cascade)
+    if (given.count("r0") == 0 || given.count("t0") == 0 || given.count("cv") == 0)
       deck_fail(in.file(), model.line, model.text, "the ve line needs R0=, T0= and CV=");
-    if (!(ve.t0 < ve.r0 && ve.r0 < ve.cv))
+    if (in.errors() == before && !(ve.t0 < ve.r0 && ve.r0 < ve.cv))
       deck_fail(in.file(), model.line, model.text,
                 fmt::format("needs 0 < T0 < R0 < CV (gas < porous < solid density); got T0 = {}, "
                             "R0 = {}, CV = {}",
@@ -195,12 +192,16 @@ class VerKind final : public MaterialKind {
     auto keys = std::make_shared<VerEpKeys>();
     while (!in.done()) {
       const Token& key = in.next();
-      if (!ui_index(key.text))
-        in.unknown(key, "epdata (VER)", fmt::format("the VP_data keys {}", ui_key_list()));
-      for (const auto& [k, v] : keys->overrides)
-        if (ui_index(k) == ui_index(key.text))
-          deck_fail(in.file(), key.line, key.text, "given twice on this line");
-      keys->overrides.emplace_back(key.text, in.number(key, {-kInf, kInf, true, true}));
+      in.guard_if(
+          key, [](const Token& t) { return ui_index(t.text).has_value(); },
+          [&] {
+            if (!ui_index(key.text))
+              in.unknown(key, "epdata (VER)", fmt::format("the VP_data keys {}", ui_key_list()));
+            for (const auto& [k, v] : keys->overrides)
+              if (ui_index(k) == ui_index(key.text))
+                deck_fail(in.file(), key.line, key.text, "given twice on this line");
+            keys->overrides.emplace_back(key.text, in.number(key, {-kInf, kInf, true, true}));
+          });
     }
     return keys;
   }
