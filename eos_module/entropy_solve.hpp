@@ -23,30 +23,33 @@ using ver::RootResult;
 
 using EntropySolve = RootResult;  // x = S
 
-inline EntropySolve solve_log_sum_exp(double l1, double k1, double l2, double k2, double lnB,
-                                      double tolerance, int max_iterations) {
+/// Root S of exp(k1 S - a1) + exp(k2 S - a2) = 1 (the form above with a_k = ln B - l_k): the two
+/// terms are the phases' shares of the target. One exponential per iteration: the larger term is
+/// factored out, g = x_max + log1p(exp(x_min - x_max)).
+inline EntropySolve solve_shares(double a1, double k1, double a2, double k2, double tolerance,
+                                 int max_iterations) {
   constexpr double kLn2 = 0.69314718055994530942;
   constexpr double kEps = std::numeric_limits<double>::epsilon();
-  double hi = std::min((lnB - l1) / k1, (lnB - l2) / k2);
-  double lo = std::min((lnB - kLn2 - l1) / k1, (lnB - kLn2 - l2) / k2);
+  double hi = std::min(a1 / k1, a2 / k2);
+  double lo = std::min((a1 - kLn2) / k1, (a2 - kLn2) / k2);
   double S = hi;
   const double k_max = std::max(k1, k2);
   EntropySolve r;
   for (int it = 1; it <= max_iterations; ++it) {
-    const double x1 = l1 + k1 * S;
-    const double x2 = l2 + k2 * S;
-    const double m = std::max(x1, x2);
-    const double w1 = std::exp(x1 - m);
-    const double w2 = std::exp(x2 - m);
-    const double sum = w1 + w2;
-    const double g = m + std::log(sum) - lnB;
-    const double dg = (k1 * w1 + k2 * w2) / sum;
+    const double x1 = k1 * S - a1;
+    const double x2 = k2 * S - a2;
+    const bool first = x1 >= x2;
+    const double w = std::exp(first ? x2 - x1 : x1 - x2);  // the smaller term over the larger
+    const double g = (first ? x1 : x2) + std::log1p(w);
+    const double dg = first ? (k1 + k2 * w) / (1.0 + w) : (k2 + k1 * w) / (1.0 + w);
     const double step = g / dg;
     r.iterations = it;
     // k_max |step| bounds the relative change of the steeper phase temperature; the floor is
-    // what round-off allows: a few ulps of g (|m| + |lnB|) and a few ulps of S itself.
+    // what round-off allows: a few ulps of the larger exponent's terms and of S itself.
+    const double a_big = first ? a1 : a2, k_big = first ? k1 : k2;
     const double floor =
-        4.0 * kEps * ((std::abs(m) + std::abs(lnB) + 1.0) * k_max / dg + k_max * std::abs(S));
+        4.0 * kEps *
+        ((std::abs(k_big * S) + std::abs(a_big) + 1.0) * k_max / dg + k_max * std::abs(S));
     if (k_max * std::abs(step) <= std::max(tolerance, floor)) {
       r.x = S - step;
       r.converged = true;
@@ -59,6 +62,12 @@ inline EntropySolve solve_log_sum_exp(double l1, double k1, double l2, double k2
   }
   r.x = S;
   return r;
+}
+
+/// Root S of exp(l1 + k1 S) + exp(l2 + k2 S) = B (ln B given).
+inline EntropySolve solve_log_sum_exp(double l1, double k1, double l2, double k2, double lnB,
+                                      double tolerance, int max_iterations) {
+  return solve_shares(lnB - l1, k1, lnB - l2, k2, tolerance, max_iterations);
 }
 
 }  // namespace ver::eos

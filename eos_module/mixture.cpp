@@ -29,24 +29,6 @@ EosStatus check(double rho, double x, const MixtureIsv& isv) {
   return EosStatus::kOk;
 }
 
-/// Exponents of the thermal terms: phase k contributes exp(l_k + k_k S) (see entropy_solve.hpp).
-struct ThermalTerms {
-  double l1, k1, l2, k2;
-};
-
-/// Terms of the temperatures: T1 = exp(l1 + k1 S), T2 = exp(l2 + k2 S).
-ThermalTerms temperature_terms(const MixtureConstants& k, const PhaseSplit& ph,
-                               const MixtureIsv& isv) {
-  const double c = isv.c;
-  const double m2 = 1.0 - c;
-  ThermalTerms t;
-  t.k1 = 1.0 / (2.0 * c * k.gas.cv);
-  t.k2 = 1.0 / (2.0 * m2 * k.solid.cv);
-  t.l1 = std::log(k.gas.T0) + (k.gas.gamma - 1.0) * std::log(ph.rho1 / k.gas.rho0) + isv.chi * t.k1;
-  t.l2 = std::log(k.solid.T0) + k.solid.gamma * std::log(ph.rho2 / k.solid.rho0) - isv.chi * t.k2;
-  return t;
-}
-
 }  // namespace
 
 PhaseSplit split(double rho, double S, const MixtureIsv& isv) {
@@ -86,22 +68,26 @@ Potential mixture_potential(const MixtureConstants& k, double rho, double S,
                  ph.rho2 / rho);
 }
 
-MixturePoint evaluate(const MixtureConstants& k, double rho, double S, const MixtureIsv& isv) {
+namespace {
+
+/// evaluate() after its check, given the powers of the solid's compression and ln(rho1/rho0g)
+/// (they do not depend on S: the energy form computes them once for its solve and the state).
+MixturePoint evaluate_at(const MixtureConstants& k, double rho, double S, const MixtureIsv& isv,
+                         const SolidPowers& pw, double ld1) {
   MixturePoint out;
   out.rho = rho;
   out.S = S;
-  out.status = check(rho, S, isv);
-  if (out.status != EosStatus::kOk) return out;
   out.phases = split(rho, S, isv);
   const PhaseSplit& ph = out.phases;
-  const Potential g = gas_potential(k.gas, ph.rho1, ph.S1);
-  const Potential s = solid_potential(k.solid, ph.rho2, ph.S2, ph.q2);
+  const Potential g =
+      gas_potential_from(k.gas, ph.rho1, (k.gas.gamma - 1.0) * ld1 + ph.S1 / k.gas.cv);
+  const Potential s = solid_potential_from(k.solid, ph.rho2, pw, ph.S2 / k.solid.cv, ph.q2);
   const Potential f = combine(g, s, isv.c, ph.rho1 / rho, ph.rho2 / rho);
   out.e = f.e;
   out.mix = thermo_from(f, rho);
   out.gas = thermo_from(g, ph.rho1);
   out.solid = thermo_from(s, ph.rho2);
-  out.G2 = solid_shear_modulus(k.solid, ph.rho2);
+  out.G2 = solid_shear_modulus(k.solid, ph.rho2, pw);
   for (int i = 0; i < 5; ++i) out.s2[i] = 2.0 * out.G2 * ph.rho2 * ph.e2[i];  // eq. 13
   const double s2_rho_e2 = 2.0 * out.G2 * ph.rho2 * ph.rho2 * ph.q2;
   out.Pi0 = (out.solid.p - out.gas.p - s2_rho_e2) / rho;  // eq. 8
@@ -117,41 +103,102 @@ MixturePoint evaluate(const MixtureConstants& k, double rho, double S, const Mix
   return out;
 }
 
-double cold_energy(const MixtureConstants& k, const PhaseSplit& ph, double c) {
+/// The S-independent parts of a state: phase densities, strain, the solid's powers, ln(rho1/rho0g).
+struct AtDensity {
+  PhaseSplit ph;
+  SolidPowers pw;
+  double ld1 = 0.0;
+};
+
+AtDensity at_density(const MixtureConstants& k, double rho, const MixtureIsv& isv) {
+  AtDensity d;
+  d.ph = split(rho, 0.0, isv);
+  d.pw = solid_powers(k.solid, d.ph.rho2);
+  d.ld1 = std::log(d.ph.rho1 / k.gas.rho0);
+  return d;
+}
+
+double cold_energy_at(const MixtureConstants& k, const PhaseSplit& ph, const SolidPowers& pw,
+                      double c) {
   const SolidConstants& s = k.solid;
   const double cold_gas = -k.gas.cv * k.gas.T0;
-  const double cold_solid = solid_potential(s, ph.rho2, 0.0, ph.q2).e -
-                            s.cv * s.T0 * std::exp(s.gamma * std::log(ph.rho2 / s.rho0));
+  // the solid's energy at T2 = 0 (eq. 11, 13): cold compression, shear and the p0 shift, with
+  // the thermal term cv T0 delta^gamma (exp(S2/cv) - 1) at exp(S2/cv) = 0
+  const double cold = s.a0 * s.a0 / (2.0 * s.alpha * s.alpha) * pw.dam1 * pw.dam1;
+  const double shear = s.b0 * s.b0 * ph.rho2 * ph.rho2 * pw.db * ph.q2;
+  const double cold_solid =
+      cold + shear + s.p0 * (1.0 / s.rho0 - 1.0 / ph.rho2) - s.cv * s.T0 * pw.dg;
   return c * cold_gas + (1.0 - c) * cold_solid;
 }
 
-Forces forces(const MixtureConstants& k, double rho, double S, const MixtureIsv& isv) {
+/// The exponents of the thermal terms in the entropy solve: phase k's term is exp(k_k S - a_k)
+/// relative to the target (entropy_solve.hpp), `log_target` minus its logarithm at S = 0.
+struct Shares {
+  double a1, k1, a2, k2;
+};
+
+Shares shares(const MixtureConstants& k, const AtDensity& d, const MixtureIsv& isv,
+              double log_target1, double log_target2) {
+  const double c = isv.c;
+  Shares t;
+  t.k1 = 1.0 / (2.0 * c * k.gas.cv);
+  t.k2 = 1.0 / (2.0 * (1.0 - c) * k.solid.cv);
+  t.a1 = log_target1 - (k.gas.gamma - 1.0) * d.ld1 - isv.chi * t.k1;
+  t.a2 = log_target2 - k.solid.gamma * d.pw.ld + isv.chi * t.k2;
+  return t;
+}
+
+}  // namespace
+
+MixturePoint evaluate(const MixtureConstants& k, double rho, double S, const MixtureIsv& isv) {
+  const EosStatus status = check(rho, S, isv);
+  if (status != EosStatus::kOk) {
+    MixturePoint out;
+    out.rho = rho;
+    out.S = S;
+    out.status = status;
+    return out;
+  }
+  const AtDensity d = at_density(k, rho, isv);
+  return evaluate_at(k, rho, S, isv, d.pw, d.ld1);
+}
+
+double cold_energy(const MixtureConstants& k, const PhaseSplit& ph, double c) {
+  return cold_energy_at(k, ph, solid_powers(k.solid, ph.rho2), c);
+}
+
+namespace {
+
+/// forces() at the phase densities of theta, given the phase entropies' exponents s1 = S1/cvg,
+/// s2 = S2/cvs, expm1(s2), rho2^2 q2 and ln(T0g/T0s).
+Forces forces_at(const MixtureConstants& k, double rho, double c, double theta, double s1,
+                 double s2, double em1s2, double rho2sq_q2, double log_T0_ratio) {
   Forces f;
-  f.status = check(rho, S, isv);
-  if (f.status != EosStatus::kOk) return f;
-  const PhaseSplit ph = split(rho, S, isv);
   const GasConstants& g = k.gas;
   const SolidConstants& s = k.solid;
-  f.T1 = gas_temperature(g, ph.rho1, ph.S1);
-  f.p1 = (g.gamma - 1.0) * g.cv * ph.rho1 * f.T1;  // eq. 14
-  const double ld = std::log(ph.rho2 / s.rho0);
-  const double da = std::exp(s.alpha * ld), dam1 = std::expm1(s.alpha * ld);
-  const double db = std::exp(s.beta * ld), dg = std::exp(s.gamma * ld);
-  const double r2 = ph.rho2 * ph.rho2;
-  const double C_r = s.a0 * s.a0 / (s.alpha * ph.rho2) * dam1 * da;
-  const double W = s.b0 * s.b0 * r2 * db * ph.q2;
-  const double Th = s.cv * s.T0 * dg * std::expm1(ph.S2 / s.cv);
-  f.T2 = s.T0 * dg * std::exp(ph.S2 / s.cv);
-  f.dp2_dT2 = s.gamma * ph.rho2 * s.cv;
-  f.p2 = r2 * C_r + (s.beta + 2.0) * W * ph.rho2 + s.gamma * ph.rho2 * Th + s.p0;  // eq. 11, 13
-  f.work = 2.0 * W * ph.rho2;  // 2 G2 rho2^2 q2 with G2 = rho2 b0^2 delta^beta
+  const double rho1 = rho * c / theta, rho2 = rho * (1.0 - c) / (1.0 - theta);
+  const double x1 = (g.gamma - 1.0) * std::log(rho1 / g.rho0) + s1;
+  f.T1 = g.T0 * std::exp(x1);                   // eq. 14
+  f.p1 = (g.gamma - 1.0) * g.cv * rho1 * f.T1;  // eq. 14
+  const SolidPowers pw = solid_powers(s, rho2);
+  const double r2 = rho2 * rho2;
+  const double C_r = s.a0 * s.a0 / (s.alpha * rho2) * pw.dam1 * pw.da;
+  const double W = s.b0 * s.b0 * pw.db * rho2sq_q2;
+  f.Th2 = s.cv * s.T0 * pw.dg * em1s2;
+  f.T2 = s.T0 * pw.dg * exp_from_expm1(s2, em1s2);
+  f.r = log_T0_ratio + x1 - s.gamma * pw.ld - s2;
+  f.dp2_dT2 = s.gamma * rho2 * s.cv;
+  f.p2 = r2 * C_r + (s.beta + 2.0) * W * rho2 + s.gamma * rho2 * f.Th2 + s.p0;  // eq. 11, 13
+  f.work = 2.0 * W * rho2;  // 2 G2 rho2^2 q2 with G2 = rho2 b0^2 delta^beta
+  f.G2 = solid_shear_modulus(s, rho2, pw);
   // d(p2 - work)/drho2 at fixed S2 and rho2^2 q2: rho2^2 C_r is the cold pressure, beta W rho2
   // goes as rho2^(beta+1), gamma rho2 cv (T2 - T0 delta^gamma) as rho2^(gamma+1).
-  const double C_rr =
-      s.a0 * s.a0 / (s.alpha * r2) * ((2.0 * s.alpha - 1.0) * da * da - (s.alpha - 1.0) * da);
-  const double cold_stiffness = 2.0 * ph.rho2 * C_r + r2 * C_rr + s.beta * (s.beta + 1.0) * W -
-                                s.gamma * (s.gamma + 1.0) * s.cv * s.T0 * dg;
-  f.dPi0_dtheta_cold = cold_stiffness * ph.rho2 / (1.0 - isv.theta);
+  const double C_rr = s.a0 * s.a0 / (s.alpha * r2) *
+                      ((2.0 * s.alpha - 1.0) * pw.da * pw.da - (s.alpha - 1.0) * pw.da);
+  const double cold_stiffness = 2.0 * rho2 * C_r + r2 * C_rr + s.beta * (s.beta + 1.0) * W -
+                                s.gamma * (s.gamma + 1.0) * s.cv * s.T0 * pw.dg;
+  f.dPi0_dtheta_cold = cold_stiffness * rho2 / (1.0 - theta);
+  f.stiffness2 = r2 * C_rr + (s.beta + 2.0) * (s.beta + 1.0) * W - 2.0 * s.p0 / rho2;
   f.Pi0 = (f.p2 - f.p1 - f.work) / rho;
   f.Psi = 0.5 * (f.T1 - f.T2);
   if (!(f.T1 > 0.0 && f.T2 > 0.0 && std::isfinite(f.p1) && std::isfinite(f.p2) &&
@@ -160,16 +207,78 @@ Forces forces(const MixtureConstants& k, double rho, double S, const MixtureIsv&
   return f;
 }
 
+double log_T0_ratio(const MixtureConstants& k) {
+  return k.gas.T0 == k.solid.T0 ? 0.0 : std::log(k.gas.T0 / k.solid.T0);
+}
+
+}  // namespace
+
+Forces forces(const MixtureConstants& k, double rho, double S, const MixtureIsv& isv) {
+  const EosStatus status = check(rho, S, isv);
+  if (status != EosStatus::kOk) {
+    Forces f;
+    f.status = status;
+    return f;
+  }
+  const PhaseSplit ph = split(rho, S, isv);
+  const double s2 = ph.S2 / k.solid.cv;
+  return forces_at(k, rho, isv.c, isv.theta, ph.S1 / k.gas.cv, s2, std::expm1(s2),
+                   ph.rho2 * ph.rho2 * ph.q2, log_T0_ratio(k));
+}
+
+ForceLine::ForceLine(const MixtureConstants& k, double rho, double S, double chi, double c,
+                     double aa)
+    : k_(k),
+      rho_(rho),
+      c_(c),
+      s1_(0.5 * (S + chi) / c / k.gas.cv),
+      s2_(0.5 * (S - chi) / (1.0 - c) / k.solid.cv),
+      em1s2_(std::expm1(s2_)),
+      rho2sq_q2_(rho * rho * aa),
+      log_T0_ratio_(log_T0_ratio(k)) {}
+
+Forces ForceLine::at(double theta) const {
+  if (!(theta > 0.0 && theta < 1.0 && std::isfinite(s1_) && std::isfinite(s2_))) {
+    Forces f;
+    f.status = EosStatus::kFractionOutOfRange;
+    return f;
+  }
+  return forces_at(k_, rho_, c_, theta, s1_, s2_, em1s2_, rho2sq_q2_, log_T0_ratio_);
+}
+
 Forces shift_chi(const MixtureConstants& k, const Forces& f, double rho, double c, double dchi) {
   Forces out = f;
-  out.T1 = f.T1 * std::exp(0.5 * dchi / (c * k.gas.cv));
-  out.T2 = f.T2 * std::exp(-0.5 * dchi / ((1.0 - c) * k.solid.cv));
+  const double k1 = 0.5 / (c * k.gas.cv), k2 = 0.5 / ((1.0 - c) * k.solid.cv);
+  out.T1 = f.T1 * std::exp(k1 * dchi);
+  out.T2 = f.T2 * std::exp(-k2 * dchi);
+  out.r = f.r + (k1 + k2) * dchi;
   out.p1 = f.p1 * (out.T1 / f.T1);
   out.p2 = f.p2 + f.dp2_dT2 * (out.T2 - f.T2);
+  out.Th2 = f.Th2 + k.solid.cv * (out.T2 - f.T2);
   out.Pi0 = (out.p2 - out.p1 - out.work) / rho;
   out.Psi = 0.5 * (out.T1 - out.T2);
   if (!(out.T1 > 0.0 && out.T2 > 0.0 && std::isfinite(out.p1) && std::isfinite(out.p2)))
     out.status = EosStatus::kOutOfRange;
+  return out;
+}
+
+ForcesThermo forces_thermo(const MixtureConstants& k, const Forces& f, double rho, double c,
+                           double theta) {
+  ForcesThermo out;
+  out.status = f.status;
+  if (f.status != EosStatus::kOk) return out;
+  const double gm1 = k.gas.gamma - 1.0, gs = k.solid.gamma;
+  // e_S = (T1 + T2)/2; p = rho^2 e_r = theta p1 + (1-theta) p2; cs2 = 2 rho e_r + rho^2 e_rr with
+  // rho^2 e_rr = c rho1^2 e1_rr + (1-c) rho2^2 e2_rr (eq. 7, 11, 14)
+  const double p = theta * f.p1 + (1.0 - theta) * f.p2;
+  out.T = 0.5 * (f.T1 + f.T2);
+  out.cs2 = 2.0 * p / rho + c * gm1 * (gm1 - 1.0) * k.gas.cv * f.T1 +
+            (1.0 - c) * (f.stiffness2 + gs * (gs - 1.0) * f.Th2);
+  out.G2 = f.G2;
+  if (!(std::isfinite(out.T) && std::isfinite(out.cs2)))
+    out.status = EosStatus::kOutOfRange;
+  else if (!(out.cs2 > 0.0))
+    out.status = EosStatus::kImaginarySoundSpeed;
   return out;
 }
 
@@ -181,18 +290,19 @@ MixturePoint energy_form(const MixtureConstants& k, double rho, double e, const 
   out.status = check(rho, e, isv);
   if (out.status != EosStatus::kOk) return out;
   const double c = isv.c;
-  const PhaseSplit ph = split(rho, 0.0, isv);
-  const ThermalTerms t = temperature_terms(k, ph, isv);
-  // Energy: e = cold + c cvg T1 + (1-c) cvs T2; the thermal terms are exp(l + ln(m cv) + k S).
-  const double B = e - cold_energy(k, ph, c);
+  const AtDensity d = at_density(k, rho, isv);
+  // Energy: e = cold + c cvg T1 + (1-c) cvs T2 = cold + B, T1 = T0g delta1^(g-1) exp(k1 (S+chi)),
+  // T2 = T0s delta2^gamma exp(k2 (S-chi)) (eq. 6, 11, 14).
+  const double B = e - cold_energy_at(k, d.ph, d.pw, c);
   if (!(B > 0.0)) {
     out.status = EosStatus::kBelowColdCurve;
     return out;
   }
-  const EntropySolve r = solve_log_sum_exp(t.l1 + std::log(c * k.gas.cv), t.k1,
-                                           t.l2 + std::log((1.0 - c) * k.solid.cv), t.k2,
-                                           std::log(B), options.tolerance, options.max_iterations);
-  out = evaluate(k, rho, r.x, isv);
+  const Shares t = shares(k, d, isv, std::log(B / (c * k.gas.cv * k.gas.T0)),
+                          std::log(B / ((1.0 - c) * k.solid.cv * k.solid.T0)));
+  const EntropySolve r =
+      solve_shares(t.a1, t.k1, t.a2, t.k2, options.tolerance, options.max_iterations);
+  out = evaluate_at(k, rho, r.x, isv, d.pw, d.ld1);
   out.iterations = r.iterations;
   if (!r.converged) out.status = EosStatus::kNoConvergence;
   return out;
@@ -205,11 +315,12 @@ MixturePoint temperature_form(const MixtureConstants& k, double rho, double T,
   out.status = check(rho, T, isv);
   if (out.status == EosStatus::kOk && !(T > 0.0)) out.status = EosStatus::kBadInput;
   if (out.status != EosStatus::kOk) return out;
-  const PhaseSplit ph = split(rho, 0.0, isv);
-  const ThermalTerms t = temperature_terms(k, ph, isv);
-  const EntropySolve r = solve_log_sum_exp(t.l1, t.k1, t.l2, t.k2, std::log(2.0 * T),
-                                           options.tolerance, options.max_iterations);
-  out = evaluate(k, rho, r.x, isv);
+  const AtDensity d = at_density(k, rho, isv);
+  // Temperature: T1 + T2 = 2 T.
+  const Shares t = shares(k, d, isv, std::log(2.0 * T / k.gas.T0), std::log(2.0 * T / k.solid.T0));
+  const EntropySolve r =
+      solve_shares(t.a1, t.k1, t.a2, t.k2, options.tolerance, options.max_iterations);
+  out = evaluate_at(k, rho, r.x, isv, d.pw, d.ld1);
   out.iterations = r.iterations;
   if (!r.converged) out.status = EosStatus::kNoConvergence;
   return out;

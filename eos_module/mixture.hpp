@@ -44,6 +44,7 @@ struct MixturePoint {
 struct Forces {
   EosStatus status = EosStatus::kOk;
   double T1 = 0.0, T2 = 0.0;
+  double r = 0.0;             // ln(T1/T2), from the exponents (no logarithm of T1/T2)
   double p1 = 0.0, p2 = 0.0;  // p2 with the shear-energy term
   double work = 0.0;          // s2_ij rho2 e2_ij = 2 G2 rho2^2 q2
   double dp2_dT2 = 0.0;       // gamma0 rho2 cvs: p2 is linear in T2 at fixed rho2
@@ -54,13 +55,43 @@ struct Forces {
   // and its thermal term at T2 = 0, times drho2/dtheta = rho2/(1-theta). The rest,
   // ((gamma2+1) dp2_dT2 T2/(1-theta) + gamma1 p1/theta), scales with the temperatures.
   double dPi0_dtheta_cold = 0.0;
+  // For the mixture's temperature and sound speed at this state (forces_thermo):
+  double G2 = 0.0;          // shear modulus of the solid at rho2 (eq. 13)
+  double Th2 = 0.0;         // thermal energy of the solid cvs T0 delta^gamma (exp(S2/cvs) - 1)
+  double stiffness2 = 0.0;  // rho2^2 d2e2/drho2^2 without its thermal term gamma (gamma-1) Th2
 };
 
 Forces forces(const MixtureConstants& k, double rho, double S, const MixtureIsv& isv);
 
+/// The forces along theta at fixed rho, S, chi, c and rho2 e2_ij = rho a_ij (the update's kinetic
+/// frame): the phase entropies, and with them exp(S2/cvs), are fixed, so a trial theta costs
+/// the two phase densities' logarithms and the powers of the two compressions.
+class ForceLine {
+ public:
+  /// `aa` = a_ij a_ij, the frame's strain (rho2^2 q2 = rho^2 aa).
+  ForceLine(const MixtureConstants& k, double rho, double S, double chi, double c, double aa);
+  /// forces(k, rho, S, isv) at theta (the isv with e = (1-theta) a, lambda = -a).
+  Forces at(double theta) const;
+
+ private:
+  const MixtureConstants& k_;
+  double rho_, c_, s1_, s2_, em1s2_, rho2sq_q2_, log_T0_ratio_;
+};
+
 /// The forces after chi moves by dchi at fixed rho, S and theta: T1 and T2 scale by
 /// exp(+dchi / (2 c cvg)) and exp(-dchi / (2 (1-c) cvs)) (eq. 6), p1 with T1, p2 linearly in T2.
 Forces shift_chi(const MixtureConstants& k, const Forces& f, double rho, double c, double dchi);
+
+/// The mixture's temperature, frozen sound speed squared and solid shear modulus at the state of
+/// `f` (mixture density rho, mass fraction c, theta): evaluate()'s mix.T, mix.cs2 and G2 there,
+/// from the terms the forces carry. Status as evaluate's (kImaginarySoundSpeed for cs2 <= 0).
+struct ForcesThermo {
+  EosStatus status = EosStatus::kOk;
+  double T = 0.0, cs2 = 0.0, G2 = 0.0;
+};
+
+ForcesThermo forces_thermo(const MixtureConstants& k, const Forces& f, double rho, double c,
+                           double theta);
 
 /// e(rho, S) of the mixture with its derivatives at fixed extra variables (eq. 7).
 Potential mixture_potential(const MixtureConstants& k, double rho, double S, const MixtureIsv& isv);

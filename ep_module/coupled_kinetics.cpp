@@ -15,11 +15,15 @@ struct AtTheta {
   double r_n = 0.0, beta = 0.0;
 };
 
-AtTheta at_theta(const Frame& f, double theta) {
+eos::ForceLine force_line(const Frame& f) {
+  return {f.k.eos, f.rho, f.S, f.chi_old, f.c, eos::contract(f.a, f.a)};
+}
+
+AtTheta at_theta(const Frame& f, const eos::ForceLine& line, double theta) {
   AtTheta out;
-  out.at_old_chi = eos::forces(f.k.eos, f.rho, f.S, trial_isv(f, theta, f.chi_old));
+  out.at_old_chi = line.at(theta);
   if (out.at_old_chi.status != eos::EosStatus::kOk) return out;
-  out.r_n = std::log(out.at_old_chi.T1 / out.at_old_chi.T2);
+  out.r_n = out.at_old_chi.r;
   out.beta = 2.0 * ratio_slope(f) * f.dt * heat_transfer_coefficient(f.k.heat, theta) / f.rho;
   out.valid = std::isfinite(out.r_n);
   return out;
@@ -77,9 +81,10 @@ struct Iterate {
   int heat_iterations = 0;
 };
 
-Iterate iterate(const Frame& f, double theta0, double theta, double r_guess) {
+Iterate iterate(const Frame& f, const eos::ForceLine& line, double theta0, double theta,
+                double r_guess) {
   Iterate out;
-  const AtTheta a = at_theta(f, theta);
+  const AtTheta a = at_theta(f, line, theta);
   if (!a.valid) return out;
   const RatioSolve s = solve_temperature_ratio(a.r_n, a.beta, f.levels.solver.tolerance,
                                                f.levels.solver.max_iterations, r_guess);
@@ -93,7 +98,7 @@ Iterate iterate(const Frame& f, double theta0, double theta, double r_guess) {
 }  // namespace
 
 KineticResidual kinetic_residual(const Frame& f, double theta0, double theta, double r) {
-  const AtTheta a = at_theta(f, theta);
+  const AtTheta a = at_theta(f, force_line(f), theta);
   if (!a.valid) return {};
   return residual_at(f, theta0, theta, a, r);
 }
@@ -110,8 +115,9 @@ CoupledSolve coupled_kinetics(const Frame& f, double theta0) {
     return out;
   };
 
+  const eos::ForceLine line = force_line(f);
   double theta = f.theta_old;
-  Iterate y = iterate(f, theta0, theta, 0.0);
+  Iterate y = iterate(f, line, theta0, theta, 0.0);
   ++out.evaluations;
   out.heat_iterations += y.heat_iterations;
   if (!y.x.valid) return out;
@@ -143,7 +149,7 @@ CoupledSolve coupled_kinetics(const Frame& f, double theta0) {
     }
     last_step = std::abs(next - theta);
     theta = next;
-    y = iterate(f, theta0, theta, r_guess);
+    y = iterate(f, line, theta0, theta, r_guess);
     ++out.evaluations;
     out.heat_iterations += y.heat_iterations;
     if (!y.x.valid) return out;

@@ -21,7 +21,8 @@ double log_dt_over_tau(const RelaxationFit& fit, double N0, double M, double G, 
 using ReturnSolve = RootResult;  // x = s, the stress intensity at n+1, GPa
 
 /// Implicit return ds/dt = -s/tau(s) over dt from the elastic trial intensity s_trial:
-/// s + dt s / tau(s) = s_trial, solved for u = ln s by safeguarded Newton in (ln s_lo, ln s_trial].
+/// s + dt s / tau(s) = s_trial, solved for ln(s / s_trial) <= 0 by safeguarded Newton from the
+/// elastic trial (strength.cpp).
 ReturnSolve stress_return(const RelaxationFit& fit, double N0, double M, double G, double s_trial,
                           double dt, double tolerance, int max_iterations);
 

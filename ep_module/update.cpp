@@ -38,7 +38,6 @@ UpdateConstants update_constants(const Material& m) {
 namespace {
 
 using eos::Deviator5;
-using eos::MixturePoint;
 
 bool finite(const Deviator5& d) {
   for (double x : d)
@@ -77,7 +76,7 @@ Trial trial(const Frame& f, double theta) {
     t.forces = at_old_chi;
     return t;
   }
-  const double r_n = std::log(at_old_chi.T1 / at_old_chi.T2);
+  const double r_n = at_old_chi.r;
   const double kappa = ratio_slope(f);
   double r = 0.0;  // kEquilibrium: T1 = T2
   if (f.levels.heat == HeatExchange::kKinetic) {
@@ -91,10 +90,6 @@ Trial trial(const Frame& f, double theta) {
   t.heat.chi = f.chi_old + (r - r_n) / kappa;
   t.forces = eos::shift_chi(f.k.eos, at_old_chi, f.rho, f.c, t.heat.chi - f.chi_old);
   return t;
-}
-
-bool usable(const MixturePoint& m) {
-  return m.status == eos::EosStatus::kOk || m.status == eos::EosStatus::kImaginarySoundSpeed;
 }
 
 bool usable(const eos::Forces& f) {
@@ -323,9 +318,10 @@ CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, cons
       return out;
     }
   }
-  const MixturePoint m =
-      eos::evaluate(k.eos, in.rho_new, isv.S_old, trial_isv(f, cs.theta, t.heat.chi));
-  if (!usable(m)) {
+  // The state at n+1 is the last trial's: (rho_{n+1}, S_n, theta, chi), whose forces carry what
+  // the mixture's temperature, sound speed and shear modulus need (no further EOS evaluation).
+  const eos::ForcesThermo m = eos::forces_thermo(k.eos, t.forces, in.rho_new, f.c, cs.theta);
+  if (!(m.status == eos::EosStatus::kOk || m.status == eos::EosStatus::kImaginarySoundSpeed)) {
     out.status = UpdateStatus::kEosFailure;
     return out;
   }
@@ -333,7 +329,7 @@ CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, cons
     out.status = UpdateStatus::kNoConvergence;
     return out;
   }
-  const double theta = cs.theta, chi = t.heat.chi, T = m.mix.T;
+  const double theta = cs.theta, chi = t.heat.chi, T = m.T;
 
   // 3-4. Implicit return of the solid from a* with G2 at n+1 (VERSIG, VERRLX):
   // da/dt = D'/rho - a/tau.
@@ -356,9 +352,9 @@ CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, cons
     Deviator5 s_mix{};
     for (int i = 0; i < 5; ++i) s_mix[i] = (1.0 - theta) * s2[i];  // eq. 7
     out.s = full(s_mix);
-    out.usm = in.rho_new * m.mix.cs2 + 4.0 / 3.0 * (1.0 - theta) * G2;
+    out.usm = in.rho_new * m.cs2 + 4.0 / 3.0 * (1.0 - theta) * G2;
   } else {
-    out.usm = in.rho_new * m.mix.cs2;
+    out.usm = in.rho_new * m.cs2;
   }
 
   // Entropy production of the step (eq. 20): every part is >= 0 by construction.
