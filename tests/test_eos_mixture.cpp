@@ -152,6 +152,42 @@ TEST(MixtureEos, LightForcesAgreeWithTheFullEvaluation) {
   }
 }
 
+TEST(MixtureEos, ForceLineAndForcesThermoAgreeWithTheFullEvaluation) {
+  // The update's kinetic frame: rho2 e2_ij = rho a_ij at every theta (e = (1-theta) a, lambda =
+  // -a), S and chi fixed; the line's forces at theta against forces() and evaluate() there, and the
+  // temperature, sound speed and shear modulus from the forces against evaluate().
+  const auto k = sand();
+  for (const Case& cs : grid()) {
+    const Built b = build(k, cs);
+    Deviator5 a{};
+    for (int i = 0; i < 5; ++i) a[i] = -b.isv.lambda[i];
+    const ForceLine line(k, b.rho, b.S, b.isv.chi, b.isv.c, contract(a, a));
+    for (double theta : {0.3 * b.isv.theta, b.isv.theta, 0.5 + 0.5 * b.isv.theta}) {
+      MixtureIsv isv = b.isv;
+      isv.theta = theta;
+      for (int i = 0; i < 5; ++i) isv.e[i] = (1 - theta) * a[i];
+      const MixturePoint m = evaluate(k, b.rho, b.S, isv);
+      const Forces direct = forces(k, b.rho, b.S, isv);
+      const Forces f = line.at(theta);
+      ASSERT_EQ(f.status, EosStatus::kOk);
+      const double pscale = std::abs(m.solid.p) + std::abs(m.gas.p) + 1e-12;
+      EXPECT_NEAR(f.T1 / m.gas.T, 1.0, 1e-13);
+      EXPECT_NEAR(f.T2 / m.solid.T, 1.0, 1e-13);
+      EXPECT_NEAR(f.r, std::log(m.gas.T / m.solid.T), 1e-12);
+      EXPECT_NEAR(f.Pi0, direct.Pi0, 1e-12 * pscale / b.rho);
+      EXPECT_NEAR(f.dPi0_dtheta_cold, direct.dPi0_dtheta_cold,
+                  1e-12 * std::abs(direct.dPi0_dtheta_cold));
+      for (const Forces& at : {f, shift_chi(k, f, b.rho, b.isv.c, 0.0)}) {
+        const ForcesThermo t = forces_thermo(k, at, b.rho, b.isv.c, theta);
+        EXPECT_EQ(t.status, m.status);
+        EXPECT_NEAR(t.T / m.mix.T, 1.0, 1e-13);
+        EXPECT_NEAR(t.cs2, m.mix.cs2, 1e-12 * (std::abs(m.mix.cs2) + pscale / b.rho));
+        EXPECT_NEAR(t.G2 / m.G2, 1.0, 1e-14);
+      }
+    }
+  }
+}
+
 TEST(MixtureEos, EnergyFormInvertsDirectEvaluation) {
   const auto k = sand();
   int worst = 0;
