@@ -118,16 +118,20 @@ AtDensity at_density(const MixtureConstants& k, double rho, const MixtureIsv& is
   return d;
 }
 
-double cold_energy_at(const MixtureConstants& k, const PhaseSplit& ph, const SolidPowers& pw,
-                      double c) {
+/// The solid's energy at T2 = 0 plus its thermal term's offset cv T0 delta^gamma (eq. 11, 13):
+/// cold compression, shear and the p0 shift.
+double solid_cold(const MixtureConstants& k, const PhaseSplit& ph, const SolidPowers& pw) {
   const SolidConstants& s = k.solid;
-  const double cold_gas = -k.gas.cv * k.gas.T0;
-  // the solid's energy at T2 = 0 (eq. 11, 13): cold compression, shear and the p0 shift, with
-  // the thermal term cv T0 delta^gamma (exp(S2/cv) - 1) at exp(S2/cv) = 0
   const double cold = s.a0 * s.a0 / (2.0 * s.alpha * s.alpha) * pw.dam1 * pw.dam1;
   const double shear = s.b0 * s.b0 * ph.rho2 * ph.rho2 * pw.db * ph.q2;
-  const double cold_solid =
-      cold + shear + s.p0 * (1.0 / s.rho0 - 1.0 / ph.rho2) - s.cv * s.T0 * pw.dg;
+  return cold + shear + s.p0 * (1.0 / s.rho0 - 1.0 / ph.rho2);
+}
+
+double cold_energy_at(const MixtureConstants& k, const PhaseSplit& ph, const SolidPowers& pw,
+                      double c) {
+  const double cold_gas = -k.gas.cv * k.gas.T0;
+  // the thermal term cv T0 delta^gamma (exp(S2/cv) - 1) at exp(S2/cv) = 0
+  const double cold_solid = solid_cold(k, ph, pw) - k.solid.cv * k.solid.T0 * pw.dg;
   return c * cold_gas + (1.0 - c) * cold_solid;
 }
 
@@ -298,8 +302,27 @@ MixturePoint energy_form(const MixtureConstants& k, double rho, double e, const 
     out.status = EosStatus::kBelowColdCurve;
     return out;
   }
-  const Shares t = shares(k, d, isv, std::log(B / (c * k.gas.cv * k.gas.T0)),
-                          std::log(B / ((1.0 - c) * k.solid.cv * k.solid.T0)));
+  // Each phase's share of B against its thermal term at S = chi = 0, scale = c cvg T0g and
+  // (1-c) cvs T0s delta2^gamma: ln B minus the scale's logarithm, or, where B is within 1/16 of
+  // the scale (one phase's term dwarfing the other's, e.g. a huge cv), log1p of the rest of B
+  // over the scale, the rest summed without B: ln(B / scale) would lose its digits there.
+  const double gas_scale = c * k.gas.cv * k.gas.T0;
+  const double solid_scale = (1.0 - c) * k.solid.cv * k.solid.T0 * d.pw.dg;
+  const double above_cold = e - (1.0 - c) * solid_cold(k, d.ph, d.pw);
+  const double lnB = std::log(B);
+  Shares t;
+  t.k1 = 1.0 / (2.0 * c * k.gas.cv);
+  t.k2 = 1.0 / (2.0 * (1.0 - c) * k.solid.cv);
+  const double gas_rest = above_cold + solid_scale, solid_rest = above_cold + gas_scale;
+  t.a1 = (std::abs(gas_rest) < 0.0625 * gas_scale
+              ? std::log1p(gas_rest / gas_scale)
+              : lnB - (std::log(k.gas.T0) + std::log(c * k.gas.cv))) -
+         (k.gas.gamma - 1.0) * d.ld1 - isv.chi * t.k1;
+  t.a2 = (std::abs(solid_rest) < 0.0625 * solid_scale
+              ? std::log1p(solid_rest / solid_scale)
+              : lnB - (std::log(k.solid.T0) + std::log((1.0 - c) * k.solid.cv)) -
+                    k.solid.gamma * d.pw.ld) +
+         isv.chi * t.k2;
   const EntropySolve r =
       solve_shares(t.a1, t.k1, t.a2, t.k2, options.tolerance, options.max_iterations);
   out = evaluate_at(k, rho, r.x, isv, d.pw, d.ld1);
