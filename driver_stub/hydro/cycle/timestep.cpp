@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "driver_stub/hydro/cycle/step_limits.hpp"
+
 namespace ver::hydro {
 
 TimeStep choose_dt(const Hydro& h, double t_target) {
@@ -43,29 +45,8 @@ TimeStep choose_dt(const Hydro& h, double t_target) {
                                              : "sound speed";
     }
   }
-  if (!std::isfinite(best.dt)) {  // nothing moves: no material, no sound
-    best.dt = t_target - s.t;
-    best.reason = "output";
-  }
-  if (s.dt_prev > 0.0 && best.dt > c.dt_growth * s.dt_prev) {
-    best.dt = c.dt_growth * s.dt_prev;
-    best.reason = "growth";
-  }
-  if (s.dt_prev <= 0.0 && c.dt_initial > 0.0 && best.dt > c.dt_initial) {
-    best.dt = c.dt_initial;
-    best.reason = "dtinit";
-  }
-  if (best.dt > c.dt_max) {
-    best.dt = c.dt_max;
-    best.reason = "dtmax";
-  }
-  const double left = t_target - s.t;
-  if (best.dt >= left) {
-    best.dt = left;
-    best.reason = "output";
-  } else if (2.0 * best.dt > left) {
-    best.dt = 0.5 * left;
-  }
+  limit_step(best.dt, best.reason,
+             {s.dt_prev, c.dt_growth, c.dt_initial, c.dt_max, t_target - s.t});
   return best;
 }
 

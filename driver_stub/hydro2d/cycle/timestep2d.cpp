@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "driver_stub/hydro/cycle/step_limits.hpp"
 #include "driver_stub/hydro2d/mesh/volume_gradient.hpp"
 
 namespace ver::hydro2d {
@@ -59,29 +60,8 @@ Step2d choose_dt2d(const Host2d& h, double t_target) {
         }
       }
     }
-  if (!std::isfinite(best.dt)) {
-    best.dt = t_target - s.t;
-    best.reason = "output";
-  }
-  if (s.dt_prev > 0.0 && best.dt > ctl.dt_growth * s.dt_prev) {
-    best.dt = ctl.dt_growth * s.dt_prev;
-    best.reason = "growth";
-  }
-  if (s.dt_prev <= 0.0 && ctl.dt_initial > 0.0 && best.dt > ctl.dt_initial) {
-    best.dt = ctl.dt_initial;
-    best.reason = "dtinit";
-  }
-  if (best.dt > ctl.dt_max) {
-    best.dt = ctl.dt_max;
-    best.reason = "dtmax";
-  }
-  const double left = t_target - s.t;
-  if (best.dt >= left) {
-    best.dt = left;
-    best.reason = "output";
-  } else if (2.0 * best.dt > left) {
-    best.dt = 0.5 * left;
-  }
+  hydro::limit_step(best.dt, best.reason,
+                    {s.dt_prev, ctl.dt_growth, ctl.dt_initial, ctl.dt_max, t_target - s.t});
   return best;
 }
 
