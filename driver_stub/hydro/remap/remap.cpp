@@ -18,14 +18,11 @@ CycleFailure remap(Hydro& h, double dt) {
   // every Lagrangian cell must overlap its fixed cell: |displacements| below a cell width
   for (int j = 0; j < n; ++j) {
     const double kept = std::min(s.x[j + 1], s.x_fixed[j + 1]) - std::max(s.x[j], s.x_fixed[j]);
-    if (!(kept > 0.0)) {
-      CycleFailure f;
-      f.failed = true;
-      f.cell = j;
-      f.reason = fmt::format(
-          "the Lagrangian cell moved out of its Eulerian cell (overlap {:.3g} cm)", kept);
-      return f;
-    }
+    if (!(kept > 0.0))
+      return failure_at(-1, j,
+                        fmt::format("the Lagrangian cell moved out of its Eulerian cell (overlap "
+                                    "{:.3g} cm)",
+                                    kept));
   }
   if (h.deck.control.debar) {
     lagrangian_stress_power(h, dt);

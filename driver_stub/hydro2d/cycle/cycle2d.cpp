@@ -19,21 +19,13 @@ Failure2d check_state(const Host2d& h) {
       if (!f.present(c)) continue;
       if (!(std::isfinite(f.rho[c]) && std::isfinite(f.e[c]) && std::isfinite(f.p[c]) &&
             std::isfinite(f.T[c]))) {
-        Failure2d fail;
-        fail.failed = true;
-        fail.cell = c;
-        fail.material = k;
-        fail.reason = "a non-finite value in the state";
-        return fail;
+        return hydro::failure_at(k, c, "a non-finite value in the state");
       }
     }
   }
   for (std::size_t n = 0; n < s.ur.size(); ++n)
     if (!(std::isfinite(s.ur[n]) && std::isfinite(s.uz[n]))) {
-      Failure2d fail;
-      fail.failed = true;
-      fail.reason = fmt::format("a non-finite velocity at node {}", n);
-      return fail;
+      return hydro::failure_at(-1, -1, fmt::format("a non-finite velocity at node {}", n));
     }
   return {};
 }

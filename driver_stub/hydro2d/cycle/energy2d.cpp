@@ -53,12 +53,7 @@ Failure2d update_rows(Host2d& h, double dt, int j0, int j1, double& removed) {
         const hydro::MaterialField& f = s.mats[k];
         if (!f.present(c)) continue;
         if (!(vm[k] > 0.0)) {
-          Failure2d fail;
-          fail.failed = true;
-          fail.cell = c;
-          fail.material = k;
-          fail.reason = "material volume not positive after the move";
-          return fail;
+          return hydro::failure_at(k, c, "material volume not positive after the move");
         }
         const double dv = vm[k] - f.vol[c];
         assigned -= w.mats[k].p_half[c] * dv;

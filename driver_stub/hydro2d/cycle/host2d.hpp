@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "driver_stub/hydro/cycle/block_pool.hpp"
+#include "driver_stub/hydro/cycle/hydro.hpp"
 #include "driver_stub/hydro/cycle/runs.hpp"
 #include "driver_stub/hydro/cycle/timing.hpp"
 #include "driver_stub/hydro2d/cycle/setup2d.hpp"
@@ -17,12 +18,8 @@
 namespace ver::hydro2d {
 
 /// Why a step failed (the cycle is then repeated with a smaller step).
-struct Failure2d {
-  bool failed = false;
-  int cell = -1;
-  int material = -1;
-  std::string reason;
-};
+/// Why a cycle failed: the 1D host's (the cycle is then repeated with a smaller step).
+using Failure2d = hydro::CycleFailure;
 
 /// Per-material work arrays of a cycle (dense over the cells).
 struct MaterialWork2d {

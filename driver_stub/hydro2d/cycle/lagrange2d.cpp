@@ -22,11 +22,8 @@ namespace {
 Failure2d check_volumes(const std::vector<double>& v, const char* when) {
   for (std::size_t c = 0; c < v.size(); ++c)
     if (!(v[c] > 0.0)) {
-      Failure2d f;
-      f.failed = true;
-      f.cell = static_cast<int>(c);
-      f.reason = fmt::format("cell volume {:.3g} cm3 {} (tangled mesh)", v[c], when);
-      return f;
+      return hydro::failure_at(-1, static_cast<int>(c),
+                               fmt::format("cell volume {:.3g} cm3 {} (tangled mesh)", v[c], when));
     }
   return {};
 }
@@ -65,12 +62,7 @@ Failure2d share_half(Host2d& h, int c0, int c1) {
       mw.vol_half[c] = f.present(c) ? vm[k] : 0.0;
       if (!f.present(c)) continue;
       if (!(vm[k] > 0.0)) {
-        Failure2d fail;
-        fail.failed = true;
-        fail.cell = c;
-        fail.material = k;
-        fail.reason = "material volume not positive in the predictor";
-        return fail;
+        return hydro::failure_at(k, c, "material volume not positive in the predictor");
       }
       mw.rho_half[c] = f.mass[c] / vm[k];
       mw.e_half[c] = f.e[c] - f.p[c] * (vm[k] - f.vol[c]) / f.mass[c];

@@ -28,13 +28,9 @@ Failure2d eos_runs(const Host2d& h, int k, const std::vector<hydro::Run>& runs, 
     const int bad =
         gas.energy_block(run.count, rho + a, e + a, out.p + a, out.T + a, out.cs + a, out.dpde + a);
     if (bad >= 0) {
-      Failure2d f;
-      f.failed = true;
-      f.cell = a + bad;
-      f.material = k;
-      f.reason = fmt::format("EOS out of range: rho = {:.6g} g/cm3, e = {:.6g} erg/g", rho[a + bad],
-                             e[a + bad]);
-      return f;
+      return hydro::failure_at(k, a + bad,
+                               fmt::format("EOS out of range: rho = {:.6g} g/cm3, e = {:.6g} erg/g",
+                                           rho[a + bad], e[a + bad]));
     }
   }
   return {};

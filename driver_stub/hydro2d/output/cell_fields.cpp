@@ -12,6 +12,7 @@ std::vector<CellField> cell_fields(const Host2d& h,
   const RzMesh& m = s.mesh;
   const auto nc = static_cast<std::size_t>(m.cells());
   std::vector<CellField> out;
+  // the reference add() returns is valid until the next add()
   auto add = [&](std::string name, int components) -> std::vector<double>& {
     out.push_back(CellField{std::move(name), components, std::vector<double>(components * nc)});
     return out.back().values;
@@ -27,10 +28,13 @@ std::vector<CellField> cell_fields(const Host2d& h,
     auto& vf = add("vf_" + h.setup.materials[k].name, 1);
     for (std::size_t c = 0; c < nc; ++c) vf[c] = s.mats[k].vol[c] / volume[c];
   }
-  auto& rho = add("rho", 1);
-  auto& p = add("p", 1);
-  auto& T = add("T", 1);
-  auto& e = add("e", 1);
+  // the four fields first, then the references: a later push_back would move the earlier ones
+  const std::size_t first = out.size();
+  for (const char* name : {"rho", "p", "T", "e"}) add(name, 1);
+  auto& rho = out[first].values;
+  auto& p = out[first + 1].values;
+  auto& T = out[first + 2].values;
+  auto& e = out[first + 3].values;
   for (std::size_t c = 0; c < nc; ++c) {
     double mass = 0.0;
     for (const auto& f : s.mats) {
