@@ -14,6 +14,8 @@ for preset in release asan; do
 done
 echo "=== tsan: the threaded tests under ThreadSanitizer"
 cmake --preset tsan
-cmake --build --preset tsan -j "${jobs}"
+# only the programs of the threaded tests (the preset's filter runs the tests named *Thread*)
+cmake --build --preset tsan -j "${jobs}" --target test_abi_threads test_hydro_threads \
+  test_hydro2d_threads
 ctest --preset tsan
 echo "=== all tests passed"
