@@ -108,15 +108,20 @@ void compare(const std::string& mode, double& rho_mad, double& sig_mad) {
   EXPECT_LT(std::abs(ver::hydro2d::energy_error(s2)), 1e-6);  // the 2D host's balance
 }
 
-TEST(Hydro2dPlate, ThePlanarStripReproducesTheOneDimensionalPlateImpact) {
+/// The strip in `mode` against the 1D host: printed, recorded and within 1 % of the jump.
+void expect_strip_within_one_percent(const char* mode) {
   double rho_mad = 0.0, sig_mad = 0.0;
-  compare("lagrangian", rho_mad, sig_mad);
-  std::printf("Lagrangian strip against 1D: rho %.3f %%, sigma %.3f %% of the jump\n", rho_mad,
+  compare(mode, rho_mad, sig_mad);
+  std::printf("%s strip against 1D: rho %.3f %%, sigma %.3f %% of the jump\n", mode, rho_mad,
               sig_mad);
-  RecordProperty("rho_mad_percent", std::to_string(rho_mad));
-  RecordProperty("sigma_mad_percent", std::to_string(sig_mad));
+  testing::Test::RecordProperty("rho_mad_percent", std::to_string(rho_mad));
+  testing::Test::RecordProperty("sigma_mad_percent", std::to_string(sig_mad));
   EXPECT_LT(rho_mad, 1.0);
   EXPECT_LT(sig_mad, 1.0);
+}
+
+TEST(Hydro2dPlate, ThePlanarStripReproducesTheOneDimensionalPlateImpact) {
+  expect_strip_within_one_percent("lagrangian");
 }
 
 // Eulerian mode: the 2D remap (an inflow side feeding its edge) conserves the strip's energy
@@ -125,14 +130,7 @@ TEST(Hydro2dPlate, ThePlanarStripReproducesTheOneDimensionalPlateImpact) {
 // the thin flux strips of sweep_partition.cpp were handled, three cycles failed on "an empty
 // flux strip" and were cut, 154 cycles instead of 135, and the figures were 1.2 % and 3.2 %).
 TEST(Hydro2dPlate, TheEulerianStripConservesEnergyAndAgreesWithTheOneDimensionalRun) {
-  double rho_mad = 0.0, sig_mad = 0.0;
-  compare("eulerian", rho_mad, sig_mad);
-  std::printf("Eulerian strip against 1D: rho %.3f %%, sigma %.3f %% of the jump\n", rho_mad,
-              sig_mad);
-  RecordProperty("rho_mad_percent", std::to_string(rho_mad));
-  RecordProperty("sigma_mad_percent", std::to_string(sig_mad));
-  EXPECT_LT(rho_mad, 1.0);
-  EXPECT_LT(sig_mad, 1.0);
+  expect_strip_within_one_percent("eulerian");
 }
 
 }  // namespace
