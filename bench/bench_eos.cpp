@@ -207,14 +207,15 @@ double rel_err(double got, double want) {
   return std::isfinite(d) ? d : 1e300;  // a NaN result must show, not vanish in std::max
 }
 
-void BM_EnergyForm(benchmark::State& state) {
-  const MixtureConstants k = ver::test::sand();
-  const Batch& b = batch_for(state.range(0));
+/// Times `solve(i)` (a MixturePoint) on every cell of `b`, then checks the temperature it gives
+/// against the one the batch was made from; the counters and the regime label.
+template <class Solve>
+void time_temperature_solve(benchmark::State& state, const Batch& b, Solve solve) {
   Outputs out(kCells);
   Tally tally;
   for (auto _ : state) {
     for (std::size_t i = 0; i < kCells; ++i) {
-      const MixturePoint m = ver::eos::energy_form(k, b.rho[i], b.e[i], b.isv[i]);
+      const MixturePoint m = solve(i);
       tally.add(m);
       store(out, i, m, m.mix.T);
     }
@@ -227,27 +228,23 @@ void BM_EnergyForm(benchmark::State& state) {
   state.SetLabel(regime_label(state.range(0)));
 }
 
+void BM_EnergyForm(benchmark::State& state) {
+  const MixtureConstants k = ver::test::sand();
+  const Batch& b = batch_for(state.range(0));
+  time_temperature_solve(state, b, [&](std::size_t i) {
+    return ver::eos::energy_form(k, b.rho[i], b.e[i], b.isv[i]);
+  });
+}
+
 /// The energy form started from S_prev (EOSVEW from ENT): the host's call after a cycle that
 /// moved the cell's thermal energy by 10^-dE (argument dE: 3 or 6).
 void BM_EnergyFormStarted(benchmark::State& state) {
   const MixtureConstants k = ver::test::sand();
   const Batch& b = batch_for(state.range(0));
   const std::vector<double>& start = b.S_prev[state.range(1) == 3 ? 0 : 1];
-  Outputs out(kCells);
-  Tally tally;
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < kCells; ++i) {
-      const MixturePoint m = ver::eos::energy_form_from(k, b.rho[i], b.e[i], b.isv[i], start[i]);
-      tally.add(m);
-      store(out, i, m, m.mix.T);
-    }
-    clobber(out);
-  }
-  double err = 0.0;
-  for (std::size_t i = 0; i < kCells; ++i) err = std::max(err, rel_err(out.x[i], b.T[i]));
-  set_rate_counters(state);
-  set_tally_counters(state, tally, err);
-  state.SetLabel(regime_label(state.range(0)));
+  time_temperature_solve(state, b, [&](std::size_t i) {
+    return ver::eos::energy_form_from(k, b.rho[i], b.e[i], b.isv[i], start[i]);
+  });
 }
 
 void BM_TemperatureForm(benchmark::State& state) {
@@ -278,21 +275,8 @@ void BM_TemperatureForm(benchmark::State& state) {
 void BM_EvaluateDirect(benchmark::State& state) {
   const MixtureConstants k = ver::test::sand();
   const Batch& b = batch_for(state.range(0));
-  Outputs out(kCells);
-  Tally tally;
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < kCells; ++i) {
-      const MixturePoint m = ver::eos::evaluate(k, b.rho[i], b.S[i], b.isv[i]);
-      tally.add(m);
-      store(out, i, m, m.mix.T);
-    }
-    clobber(out);
-  }
-  double err = 0.0;
-  for (std::size_t i = 0; i < kCells; ++i) err = std::max(err, rel_err(out.x[i], b.T[i]));
-  set_rate_counters(state);
-  set_tally_counters(state, tally, err);
-  state.SetLabel(regime_label(state.range(0)));
+  time_temperature_solve(
+      state, b, [&](std::size_t i) { return ver::eos::evaluate(k, b.rho[i], b.S[i], b.isv[i]); });
 }
 
 /// Memory-bound floor: read the same 15 input doubles per cell (rho, e, 13 ISVs) and write the
