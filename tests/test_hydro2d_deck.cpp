@@ -65,6 +65,7 @@ TEST(Hydro2dDeck, ReadsTheMeshSidesPackagesAndMaterials) {
   EXPECT_DOUBLE_EQ(s.regions[0].uz, 1.0e5);
   EXPECT_DOUBLE_EQ(s.control.q_quad, 1.0);  // the 2D default when the deck gives none
   EXPECT_TRUE(s.control.limiter);
+  EXPECT_FALSE(s.control.area_weighted);  // the control-volume forces unless the deck asks
   const auto setup = ver::hydro2d::setup_of(d, ver::test::kVpFile);
   ASSERT_EQ(setup.materials.size(), 3u);
   EXPECT_EQ(setup.regions[2].material, 2);
@@ -96,6 +97,27 @@ TEST(Hydro2dDeck, ShippedDecksReadAndSetUp) {
         << entry.path();
   }
   EXPECT_GE(decks, 3);
+}
+
+// The 2D switches of the control block: the area-weighted forces and the limiter, each read
+// wherever it stands on its line; the rest of the line stays the 1D host's.
+TEST(Hydro2dDeck, ControlSwitchesAreRead) {
+  std::string deck = kDeck;
+  const std::string old = "mode = lagrangian";
+  deck.replace(deck.find(old), old.size(), "areaforces = on  mode = lagrangian  limiter = off");
+  const auto s = ver::hydro2d::parse_deck2d(deck, "rz.in").setup;
+  EXPECT_TRUE(s.control.area_weighted);
+  EXPECT_FALSE(s.control.limiter);
+  EXPECT_DOUBLE_EQ(s.control.cfl, 0.5);
+  deck.replace(deck.find("areaforces = on"), 15, "areaforces = 1");
+  try {
+    ver::hydro2d::parse_deck2d(deck, "rz.in");
+    FAIL() << "no error";
+  } catch (const ver::hydro::DeckError& e) {
+    EXPECT_NE(std::string(e.what()).find("rz.in:4: keyword 'areaforces': '1' is not a switch"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Hydro2dDeck, EveryErrorInOnePassWithFileLineAndKey) {

@@ -223,23 +223,27 @@ void parse_diatom2d(std::string_view file, const hydro::Block& block, Parse& p) 
   });
 }
 
-/// The control block without its 2D key `limiter = on | off` (the edge viscosity's limiter,
-/// on by default; off: the 1D host's viscosity without a limiter), which is read into `c`; the
-/// rest is the 1D host's control block.
-hydro::Block control_without_limiter(const hydro::Block& block, Control2d& c) {
+/// The control block without its 2D switches, which are read into `c`: `limiter = on | off` (the
+/// edge viscosity's limiter, on by default; off: the 1D host's viscosity without a limiter) and
+/// `areaforces = on | off` (the area-weighted forces of lagrangian/area_forces2d.hpp, off by
+/// default: the control-volume forces). The rest is the 1D host's control block.
+hydro::Block control_without_switches(const hydro::Block& block, Control2d& c) {
   hydro::Block rest = block;
   rest.lines.clear();
   for (const hydro::DeckLine& line : block.lines) {
     hydro::DeckLine kept{line.number, {}};
     for (std::size_t t = 0; t < line.tokens.size(); ++t) {
       const Token& key = line.tokens[t];
-      if (key.lower != "limiter") {
+      bool* target = key.lower == "limiter"      ? &c.limiter
+                     : key.lower == "areaforces" ? &c.area_weighted
+                                                 : nullptr;
+      if (target == nullptr) {
         kept.tokens.push_back(key);
         continue;
       }
       const std::string value = t + 1 < line.tokens.size() ? line.tokens[t + 1].lower : "";
       if (value == "on" || value == "off") {
-        c.limiter = value == "on";
+        *target = value == "on";
       } else if (block.errors != nullptr) {
         block.errors->add(line.number, key.text,
                           fmt::format("'{}' is not a switch (allowed: on, off)", value));
@@ -371,7 +375,8 @@ Deck2d parse_deck2d(std::string_view text, std::string_view file) {
             for (const auto& t : line.tokens)
               deck.title += (deck.title.empty() ? "" : " ") + t.text;
         } else if (b.name == "control") {
-          hydro::parse_control(file, control_without_limiter(b, p.out.setup.control), deck.control);
+          hydro::parse_control(file, control_without_switches(b, p.out.setup.control),
+                               deck.control);
         } else if (b.name == "mesh") {
           parse_mesh2d(file, b, p);
         } else if (b.name == "eos") {
