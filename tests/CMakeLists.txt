@@ -1,5 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# The tests' scratch files (GoogleTest's TempDir()) under this build tree, not a shared /tmp:
+# two build trees (or a clean clone's CI next to a working tree) never write the same folder.
+set(VER_TEST_TMPDIR "${CMAKE_CURRENT_BINARY_DIR}/tmp")
+file(MAKE_DIRECTORY "${VER_TEST_TMPDIR}")
 file(GLOB test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
 foreach(source IN LISTS test_sources)
   get_filename_component(name "${source}" NAME_WE)
@@ -28,7 +32,8 @@ foreach(source IN LISTS test_sources)
   ver_use_pch(${name} test)
   ver_light_optimisation(${name} test)
   ver_set_sanitizers(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "TEST_TMPDIR=${VER_TEST_TMPDIR}")
 endforeach()
 
 # The generator test reruns the generator and compares its output with the build's.
