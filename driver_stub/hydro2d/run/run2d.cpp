@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -210,9 +211,11 @@ Run2dOutcome run_deck2d(const Deck2d& d, Host2d& h, const Run2dOptions& o) {
   const int n_edits = static_cast<int>(times.size());
   const auto edit = [&] {
     const Edit2dFiles files = write_edit2d(h, series, o.out_dir);
-    if (o.log != nullptr)
+    if (o.log != nullptr) {
       fmt::print(o.log, "edit {} at t = {:.6e} s, cycle {}: {}\n", series.edits_done - 1, h.state.t,
                  h.state.cycle, files.vtk.filename().string());
+      std::fflush(o.log);
+    }
   };
   if (o.log != nullptr)
     fmt::print(
@@ -242,9 +245,11 @@ Run2dOutcome run_deck2d(const Deck2d& d, Host2d& h, const Run2dOptions& o) {
       break;
     }
     after_cycle2d(h, series);
-    if (o.log != nullptr && progress > 0 && h.state.cycle % progress == 0)
+    if (o.log != nullptr && progress > 0 && h.state.cycle % progress == 0) {
       fmt::print(o.log, "cycle {} t = {:.6e} s dt = {:.3e} s\n", h.state.cycle, h.state.t,
                  h.state.dt_prev);
+      std::fflush(o.log);  // a line as it happens, also when the log is a file or a pipe
+    }
     if (h.state.t >= target) edit();
     if (restart_cycles > 0 && h.state.cycle >= series.next_restart) {
       series.next_restart += restart_cycles;
