@@ -1,9 +1,18 @@
 // Threads over blocks of rows in the 2D host: a run of two gases (a mixed interface, a free and
 // a transmissive side) on 1, 2 and 3 threads gives bit for bit the same state (every array
-// compared with memcmp), the step included.
+// compared with memcmp), the step included; the VTK and cells CSV files it writes (formatted in
+// chunks on the threads) are the same bytes.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "driver_stub/hydro2d/output/cell_fields.hpp"
+#include "driver_stub/hydro2d/output/cell_values2d.hpp"
+#include "driver_stub/hydro2d/output/vtk_writer.hpp"
 #include "tests/test_hydro2d_support.hpp"
+#include "tests/test_hydro_support.hpp"
 
 namespace {
 
@@ -40,6 +49,34 @@ TEST(Hydro2dThreads, ResultsAreBitForBitThoseOfOneThread) {
     EXPECT_EQ(a.balance.boundary_work, b.balance.boundary_work);
   }
   EXPECT_THROW(ver::hydro2d::use_threads2d(one, 0), std::invalid_argument);
+}
+
+std::string bytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// 60 x 80 cells: the VTK arrays and the CSV rows are several chunks each (vtk_writer.cpp,
+// cell_values2d.cpp), formatted on the pool's threads and appended in order.
+TEST(Hydro2dThreads, OutputFilesAreTheBytesOfOneThread) {
+  std::string vtk[2], csv[2];
+  for (int threads : {1, 2}) {
+    auto h = ver::hydro2d::make_host2d(t2::two_gases(60, 80));
+    ver::hydro2d::use_threads2d(h, threads);
+    ver::hydro2d::advance2d(h, 0.02);
+    const auto dir = ver::test::fresh_dir("hydro2d_threads_output_", std::to_string(threads));
+    std::filesystem::create_directories(dir);
+    const auto path = ver::hydro2d::write_vtk(h, ver::hydro2d::cell_fields(h), dir / "run");
+    ver::hydro2d::write_cells_csv2d(h, dir / "cells.csv");
+    vtk[threads - 1] = bytes(path);
+    csv[threads - 1] = bytes(dir / "cells.csv");
+  }
+  EXPECT_GT(vtk[0].size(), 100000u);
+  EXPECT_GT(csv[0].size(), 100000u);
+  EXPECT_TRUE(vtk[0] == vtk[1]);
+  EXPECT_TRUE(csv[0] == csv[1]);
 }
 
 }  // namespace

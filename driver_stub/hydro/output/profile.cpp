@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
+#include <string_view>
 
 #include "driver_stub/hydro/cycle/cycle.hpp"
 #include "driver_stub/hydro/cycle/kick.hpp"
@@ -21,10 +23,20 @@ int written_extra(const Material& m) {
 
 }  // namespace
 
+void append_csv_number(fmt::memory_buffer& out, double v) {
+  if (!std::isfinite(v)) {
+    out.append(std::string_view("nan"));
+  } else if (v == 0.0) {
+    out.push_back('0');  // also -0
+  } else {
+    fmt::format_to(std::back_inserter(out), "{}", v);
+  }
+}
+
 std::string csv_number(double v) {
-  if (!std::isfinite(v)) return "nan";
-  if (v == 0.0) return "0";  // also -0
-  return fmt::format("{}", v);
+  fmt::memory_buffer out;
+  append_csv_number(out, v);
+  return fmt::to_string(out);
 }
 
 std::vector<std::string> value_columns(const Hydro& h) {

@@ -4,6 +4,8 @@
 // columns (VER: the phase temperatures T1, T2 from EOSVET). Host units.
 #pragma once
 
+#include <fmt/format.h>
+
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -38,7 +40,11 @@ void cell_values(const Hydro& h, int j, const std::vector<double>& u_now, const 
 void write_profile(const Hydro& h, const std::filesystem::path& file,
                    const std::string& comment = {});
 
-/// A number in the shortest form that reads back to the same double.
+/// A number in the shortest form that reads back to the same double ("nan" for a non-finite
+/// one, "0" for either zero).
 std::string csv_number(double v);
+
+/// csv_number(v) appended to `out` (no allocation).
+void append_csv_number(fmt::memory_buffer& out, double v);
 
 }  // namespace ver::hydro

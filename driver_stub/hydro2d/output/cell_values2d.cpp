@@ -2,15 +2,20 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 #include "driver_stub/hydro/output/profile.hpp"
 #include "driver_stub/hydro2d/mesh/volume_gradient.hpp"
+#include "driver_stub/hydro2d/output/format_chunks2d.hpp"
 
 namespace ver::hydro2d {
 
 namespace {
+
+constexpr std::size_t kRowsPerChunk = 512;  // CSV rows (cells) formatted per chunk
 
 int written_extra(const Host2d& h, const std::vector<std::vector<std::string>>& keys, int k) {
   if (k >= static_cast<int>(keys.size())) return 0;
@@ -69,6 +74,7 @@ void cell_values2d(const Host2d& h, int c, const std::vector<std::vector<std::st
 void write_cells_csv2d(const Host2d& h, const std::filesystem::path& file,
                        const std::string& comment,
                        const std::vector<std::vector<std::string>>& extra_keys) {
+  using hydro::append_csv_number;
   using hydro::csv_number;
   const State2d& s = h.state;
   const RzMesh& m = s.mesh;
@@ -83,21 +89,28 @@ void write_cells_csv2d(const Host2d& h, const std::filesystem::path& file,
   out << "i,j,r,z";
   for (const auto& c : cell_columns2d(h, extra_keys)) out << ',' << c;
   out << '\n';
-  std::vector<double> row;
-  std::array<double, 4> qr, qz;
-  std::string line;
-  for (int j = 0; j < m.nz; ++j)
-    for (int i = 0; i < m.nr; ++i) {
-      gather_quad(m.nr, i, j, s.r.data(), s.z.data(), qr, qz);
-      cell_values2d(h, m.cell(i, j), extra_keys, row);
-      line = fmt::format("{},{},{},{}", i, j, csv_number(0.25 * (qr[0] + qr[1] + qr[2] + qr[3])),
-                         csv_number(0.25 * (qz[0] + qz[1] + qz[2] + qz[3])));
-      for (const double v : row) {
-        line += ',';
-        line += csv_number(v);
-      }
-      out << line << '\n';
-    }
+  fmt::memory_buffer text;
+  const std::size_t cells = static_cast<std::size_t>(m.nr) * static_cast<std::size_t>(m.nz);
+  format_chunks2d(h, cells, kRowsPerChunk, text,
+                  [&](fmt::memory_buffer& part, std::size_t begin, std::size_t end) {
+                    std::vector<double> row;
+                    std::array<double, 4> qr, qz;
+                    for (std::size_t c = begin; c < end; ++c) {
+                      const int i = static_cast<int>(c) % m.nr, j = static_cast<int>(c) / m.nr;
+                      gather_quad(m.nr, i, j, s.r.data(), s.z.data(), qr, qz);
+                      cell_values2d(h, m.cell(i, j), extra_keys, row);
+                      fmt::format_to(std::back_inserter(part), "{},{},", i, j);
+                      append_csv_number(part, 0.25 * (qr[0] + qr[1] + qr[2] + qr[3]));
+                      part.push_back(',');
+                      append_csv_number(part, 0.25 * (qz[0] + qz[1] + qz[2] + qz[3]));
+                      for (const double v : row) {
+                        part.push_back(',');
+                        append_csv_number(part, v);
+                      }
+                      part.push_back('\n');
+                    }
+                  });
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
   out.close();
   if (!out) throw std::runtime_error(fmt::format("cannot write {}", file.string()));
 }

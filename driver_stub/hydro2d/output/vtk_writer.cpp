@@ -6,9 +6,14 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "driver_stub/hydro2d/output/format_chunks2d.hpp"
+
 namespace ver::hydro2d {
 
 namespace {
+
+constexpr std::size_t kNumbersPerLine = 6;
+constexpr std::size_t kNumbersPerChunk = 256 * kNumbersPerLine;  // whole lines
 
 bool on_fixed_mesh(const State2d& s) {
   const RzMesh& m = s.mesh;
@@ -20,15 +25,21 @@ bool on_fixed_mesh(const State2d& s) {
   return true;
 }
 
-void data_array(fmt::memory_buffer& out, const std::string& name, int components,
+/// The numbers of a data array, six to a line, each in the shortest form that reads back to
+/// the same double (fmt's "{}"); formatted on the host's threads in chunks of whole lines.
+void data_array(const Host2d& h, fmt::memory_buffer& out, const std::string& name, int components,
                 const std::vector<double>& values) {
   fmt::format_to(std::back_inserter(out),
                  "        <DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"{}\" "
                  "format=\"ascii\">\n",
                  name, components);
-  for (std::size_t k = 0; k < values.size(); ++k)
-    fmt::format_to(std::back_inserter(out), "{:.17g}{}", values[k],
-                   (k + 1) % 6 == 0 || k + 1 == values.size() ? "\n" : " ");
+  const std::size_t n = values.size();
+  format_chunks2d(h, n, kNumbersPerChunk, out,
+                  [&](fmt::memory_buffer& part, std::size_t begin, std::size_t end) {
+                    for (std::size_t k = begin; k < end; ++k)
+                      fmt::format_to(std::back_inserter(part), "{}{}", values[k],
+                                     (k + 1) % kNumbersPerLine == 0 || k + 1 == n ? "\n" : " ");
+                  });
   fmt::format_to(std::back_inserter(out), "        </DataArray>\n");
 }
 
@@ -60,13 +71,13 @@ std::filesystem::path write_vtk(const Host2d& h, const std::vector<CellField>& f
                  "NumberOfTuples=\"1\" format=\"ascii\">{:.17g}</DataArray>\n    </FieldData>\n",
                  s.t);
   fmt::format_to(std::back_inserter(out), "    <Piece Extent=\"{}\">\n      <CellData>\n", extent);
-  for (const CellField& f : fields) data_array(out, f.name, f.components, f.values);
+  for (const CellField& f : fields) data_array(h, out, f.name, f.components, f.values);
   fmt::format_to(std::back_inserter(out), "      </CellData>\n");
   if (rectilinear) {
     fmt::format_to(std::back_inserter(out), "      <Coordinates>\n");
-    data_array(out, "r", 1, m.r);
-    data_array(out, "z", 1, m.z);
-    data_array(out, "third", 1, {0.0});
+    data_array(h, out, "r", 1, m.r);
+    data_array(h, out, "z", 1, m.z);
+    data_array(h, out, "third", 1, {0.0});
     fmt::format_to(std::back_inserter(out), "      </Coordinates>\n");
   } else {
     std::vector<double> points(3 * s.r.size(), 0.0);
@@ -75,7 +86,7 @@ std::filesystem::path write_vtk(const Host2d& h, const std::vector<CellField>& f
       points[3 * n + 1] = s.z[n];
     }
     fmt::format_to(std::back_inserter(out), "      <Points>\n");
-    data_array(out, "points", 3, points);
+    data_array(h, out, "points", 3, points);
     fmt::format_to(std::back_inserter(out), "      </Points>\n");
   }
   fmt::format_to(std::back_inserter(out), "    </Piece>\n  </{}>\n</VTKFile>\n", type);

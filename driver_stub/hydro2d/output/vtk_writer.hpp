@@ -1,4 +1,5 @@
-// VTK XML output of the 2D host (docs/host2d.md section 5), ASCII with 17 significant digits:
+// VTK XML output of the 2D host (docs/host2d.md section 5), ASCII, every number in the shortest
+// form that reads back to the same double (formatted on the host's threads, format_chunks2d.hpp):
 // a rectilinear grid (.vtr) while the nodes are on the fixed mesh (Eulerian mode), a structured
 // grid (.vts, the moved node positions as points) once they have moved (Lagrangian mode); the
 // cell data of cell_fields.hpp and the time as the field TIME. A .pvd collection lists the
