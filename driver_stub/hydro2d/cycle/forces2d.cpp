@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "driver_stub/hydro2d/mesh/rz_geometry.hpp"
 #include "driver_stub/hydro2d/mesh/volume_gradient.hpp"
 
 namespace ver::hydro2d {
@@ -67,7 +68,7 @@ EdgeDelta z_edge(const RzMesh& m, const ViscosityInput& in, int i, int j) {
 
 /// The ratio of a neighbour's velocity gradient to the edge's, projected on the edge's.
 double gradient_ratio(const EdgeDelta& e, const EdgeDelta& n) {
-  const double le = std::hypot(e.dr, e.dz), ln = std::hypot(n.dr, n.dz);
+  const double le = norm2d(e.dr, e.dz), ln = norm2d(n.dr, n.dz);
   const double ger = e.dur / le, gez = e.duz / le, gnr = n.dur / ln, gnz = n.duz / ln;
   return (gnr * ger + gnz * gez) / (ger * ger + gez * gez);
 }
@@ -117,7 +118,7 @@ void edge_viscosity(const RzMesh& mesh, int j0, int j1, const ViscosityInput& in
                                   r_edge(mesh, in, i, j + 1), z_edge(mesh, in, i, j)};
       for (int k = 0; k < 4; ++k) {
         const EdgeDelta& e = edges[k];
-        const double du = std::hypot(e.dur, e.duz);
+        const double du = norm2d(e.dur, e.duz);
         if (!(e.dur * e.dr + e.duz * e.dz < 0.0) || !(du > 0.0)) continue;
         double psi = 0.0;
         if (ctl.limiter) {
@@ -134,7 +135,7 @@ void edge_viscosity(const RzMesh& mesh, int j0, int j1, const ViscosityInput& in
         static constexpr int kA[4] = {0, 1, 3, 0}, kB[4] = {1, 2, 2, 3}, kOpp[4] = {2, 3, 0, 1};
         const int a = kA[k], b = kB[k];
         const double rm = 0.5 * (qr[a] + qr[b]), zm = 0.5 * (qz[a] + qz[b]);
-        double area = std::hypot(rc - rm, zc - zm);
+        double area = norm2d(rc - rm, zc - zm);
         if (axisymmetric) {
           const int o = kOpp[k];
           const double ro = 0.5 * (qr[kA[o]] + qr[kB[o]]);

@@ -7,6 +7,7 @@
 
 #include "driver_stub/hydro/cycle/step_limits.hpp"
 #include "driver_stub/hydro2d/cycle/rows2d.hpp"
+#include "driver_stub/hydro2d/mesh/rz_geometry.hpp"
 #include "driver_stub/hydro2d/mesh/volume_gradient.hpp"
 
 namespace ver::hydro2d {
@@ -40,10 +41,10 @@ Step2d rows_dt(const Host2d& h, int j0, int j1) {
         const int b = (k + 1) % 4;
         const double dr = qr[b] - qr[k], dz = qz[b] - qz[k];
         const double dur = vr[b] - vr[k], duz = vz[b] - vz[k];
-        length = std::min(length, std::hypot(dr, dz));
-        if (dur * dr + duz * dz < 0.0) du = std::max(du, std::hypot(dur, duz));
+        length = std::min(length, norm2d(dr, dz));
+        if (dur * dr + duz * dz < 0.0) du = std::max(du, norm2d(dur, duz));
         // Eulerian mode: the remap needs every moved cell to overlap its fixed cell
-        if (ctl.eulerian) adv = std::max(adv, std::hypot(vr[k], vz[k]));
+        if (ctl.eulerian) adv = std::max(adv, norm2d(vr[k], vz[k]));
       }
       const double cc = std::sqrt(c2);
       const double b = du > 0.0 ? ctl.q_quad * du + ctl.q_lin * cc : 0.0;

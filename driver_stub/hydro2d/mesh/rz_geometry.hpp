@@ -6,12 +6,20 @@
 // by one formula and add up to round-off.
 #pragma once
 
+#include <cmath>
 #include <numbers>
 #include <span>
 
 namespace ver::hydro2d {
 
 enum class Geometry { kPlanar, kAxisymmetric };
+
+/// The length of the vector (a, b): sqrt(a^2 + b^2), without std::hypot's guard against
+/// overflow and underflow (glibc's hypot costs about 12 % of a 2D Lagrangian run); the host's
+/// lengths (cm) and velocities (cm/s) lie far inside (1e-150, 1e150).
+inline double norm2d(double a, double b) {
+  return std::sqrt(a * a + b * b);
+}
 
 /// A point of the (r, z) half plane (planar: (x, y)), cm.
 struct Point {
