@@ -1,5 +1,6 @@
 #include "driver_stub/hydro/output/profile.hpp"
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <cmath>
@@ -29,7 +30,7 @@ void append_csv_number(fmt::memory_buffer& out, double v) {
   } else if (v == 0.0) {
     out.push_back('0');  // also -0
   } else {
-    fmt::format_to(std::back_inserter(out), "{}", v);
+    fmt::format_to(std::back_inserter(out), FMT_COMPILE("{}"), v);
   }
 }
 

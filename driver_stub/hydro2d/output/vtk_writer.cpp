@@ -1,5 +1,6 @@
 #include "driver_stub/hydro2d/output/vtk_writer.hpp"
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <fstream>
@@ -36,9 +37,10 @@ void data_array(const Host2d& h, fmt::memory_buffer& out, const std::string& nam
   const std::size_t n = values.size();
   format_chunks2d(h, n, kNumbersPerChunk, out,
                   [&](fmt::memory_buffer& part, std::size_t begin, std::size_t end) {
-                    for (std::size_t k = begin; k < end; ++k)
-                      fmt::format_to(std::back_inserter(part), "{}{}", values[k],
-                                     (k + 1) % kNumbersPerLine == 0 || k + 1 == n ? "\n" : " ");
+                    for (std::size_t k = begin; k < end; ++k) {
+                      fmt::format_to(std::back_inserter(part), FMT_COMPILE("{}"), values[k]);
+                      part.push_back((k + 1) % kNumbersPerLine == 0 || k + 1 == n ? '\n' : ' ');
+                    }
                   });
   fmt::format_to(std::back_inserter(out), "        </DataArray>\n");
 }
