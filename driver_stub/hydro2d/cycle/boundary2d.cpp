@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numbers>
 
+#include "driver_stub/hydro2d/cycle/rows2d.hpp"
+
 namespace ver::hydro2d {
 
 namespace {
@@ -95,18 +97,20 @@ double update_velocities(Host2d& h, double dt) {
   Work2d& w = h.work;
   State2d& s = h.state;
   exterior_forces(h);
-  const int nn = s.mesh.nodes();
-  for (int n = 0; n < nn; ++n) {
-    const double m = w.node_mass[n];
-    if (!(m > kTinyMass)) {
-      s.ur[n] = 0.0;
-      s.uz[n] = 0.0;
-      continue;
+  const int nn = s.mesh.nodes(), per_row = s.mesh.nr + 1;
+  for_row_chunks(h, s.mesh.nz + 1, [&](int, int j0, int j1) {
+    for (int n = j0 * per_row; n < j1 * per_row; ++n) {
+      const double m = w.node_mass[n];
+      if (!(m > kTinyMass)) {
+        s.ur[n] = 0.0;
+        s.uz[n] = 0.0;
+        continue;
+      }
+      const double ar = 0.5 * dt * w.imp_r[n] / m, az = 0.5 * dt * w.imp_z[n] / m;
+      s.ur[n] = (w.ur0[n] * (1.0 - ar) + dt * (w.fr[n] + w.ext_r[n]) / m) / (1.0 + ar);
+      s.uz[n] = (w.uz0[n] * (1.0 - az) + dt * (w.fz[n] + w.ext_z[n]) / m) / (1.0 + az);
     }
-    const double ar = 0.5 * dt * w.imp_r[n] / m, az = 0.5 * dt * w.imp_z[n] / m;
-    s.ur[n] = (w.ur0[n] * (1.0 - ar) + dt * (w.fr[n] + w.ext_r[n]) / m) / (1.0 + ar);
-    s.uz[n] = (w.uz0[n] * (1.0 - az) + dt * (w.fz[n] + w.ext_z[n]) / m) / (1.0 + az);
-  }
+  });
   constrain_velocities(h.setup, s.mesh, s.ur.data(), s.uz.data());
   double work = 0.0;
   for (int n = 0; n < nn; ++n) {

@@ -21,13 +21,34 @@ namespace ver::hydro2d {
 
 namespace {
 
-Failure2d check_volumes(const std::vector<double>& v, const char* when) {
-  for (std::size_t c = 0; c < v.size(); ++c)
-    if (!(v[c] > 0.0)) {
-      return hydro::failure_at(-1, static_cast<int>(c),
-                               fmt::format("cell volume {:.3g} cm3 {} (tangled mesh)", v[c], when));
+/// The first cell (in cell order) whose volume is not positive, on the threads' row chunks.
+Failure2d check_volumes(Host2d& h, const std::vector<double>& v, const char* when) {
+  const int nr = h.state.mesh.nr;
+  for_row_chunks(h, h.state.mesh.nz, [&](int chunk, int j0, int j1) {
+    for (int c = j0 * nr; c < j1 * nr; ++c)
+      if (!(v[c] > 0.0)) {
+        h.work.chunk_failures[chunk] = hydro::failure_at(
+            -1, c, fmt::format("cell volume {:.3g} cm3 {} (tangled mesh)", v[c], when));
+        return;
+      }
+  });
+  return first_failure(h.work.chunk_failures);
+}
+
+/// The nodes' positions at r0 + f dt u for every node, on the threads' chunks of node rows,
+/// u = (u_a + u_b) / 2 (the predictor: a = b = the start; the corrector: the start and the end).
+void move_nodes(Host2d& h, double fdt, const std::vector<double>& ur_a,
+                const std::vector<double>& uz_a, const std::vector<double>& ur_b,
+                const std::vector<double>& uz_b) {
+  State2d& s = h.state;
+  const Work2d& w = h.work;
+  const int per_row = s.mesh.nr + 1;
+  for_row_chunks(h, s.mesh.nz + 1, [&](int, int j0, int j1) {
+    for (int n = j0 * per_row; n < j1 * per_row; ++n) {
+      s.r[n] = w.r0[n] + fdt * 0.5 * (ur_a[n] + ur_b[n]);
+      s.z[n] = w.z0[n] + fdt * 0.5 * (uz_a[n] + uz_b[n]);
     }
-  return {};
+  });
 }
 
 void cell_volumes(const Host2d& h, std::vector<double>& v) {
@@ -146,12 +167,9 @@ Failure2d lagrange_step(Host2d& h, double dt) {
   cell_volumes(h, w.v0);
   for (int k = 0; k < h.nmat(); ++k) w.mats[k].vol0 = s.mats[k].vol;
   cell_deviators(h);
-  for (int n = 0; n < nn; ++n) {
-    s.r[n] = w.r0[n] + 0.5 * dt * w.ur0[n];
-    s.z[n] = w.z0[n] + 0.5 * dt * w.uz0[n];
-  }
+  move_nodes(h, 0.5 * dt, w.ur0, w.uz0, w.ur0, w.uz0);
   cell_volumes(h, w.v_half);
-  if (Failure2d f = check_volumes(w.v_half, "at the half step"); f.failed) return f;
+  if (Failure2d f = check_volumes(h, w.v_half, "at the half step"); f.failed) return f;
   if (Failure2d f = predict(h); f.failed) return f;
   const ViscosityInput visc{s.r.data(),        s.z.data(),      w.ur0.data(),   w.uz0.data(),
                             w.rho_cell.data(), w.c_cell.data(), &h.setup.sides, &h.setup.control};
@@ -167,18 +185,17 @@ Failure2d lagrange_step(Host2d& h, double dt) {
     }
   });
   node_forces(h);
-  node_masses(s, w.node_mass);
+  w.node_mass.resize(static_cast<std::size_t>(nn));
+  for_row_chunks(h, mesh.nz + 1,
+                 [&](int, int j0, int j1) { node_mass_rows(s, j0, j1, w.node_mass.data()); });
   if (h.setup.control.area_weighted) {
     add_area_weighted_correction(h);
     node_forces(h);
   }
   s.balance.boundary_work += update_velocities(h, dt);
-  for (int n = 0; n < nn; ++n) {
-    s.r[n] = w.r0[n] + dt * 0.5 * (w.ur0[n] + s.ur[n]);
-    s.z[n] = w.z0[n] + dt * 0.5 * (w.uz0[n] + s.uz[n]);
-  }
+  move_nodes(h, dt, w.ur0, w.uz0, s.ur, s.uz);
   cell_volumes(h, w.v1);
-  if (Failure2d f = check_volumes(w.v1, "after the move"); f.failed) return f;
+  if (Failure2d f = check_volumes(h, w.v1, "after the move"); f.failed) return f;
   if (Failure2d f = update_materials(h, dt); f.failed) return f;
   if (Failure2d f = update_deviators2d(h, dt); f.failed) return f;
   return commit2d(h);

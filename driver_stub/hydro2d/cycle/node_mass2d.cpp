@@ -14,17 +14,30 @@ double corner_weight(const RzMesh& mesh, int i, int k) {
   return (2.0 * rn + ro) / (6.0 * (ra + rb));
 }
 
-void node_masses(const State2d& s, std::vector<double>& mass) {
+void node_mass_rows(const State2d& s, int j0, int j1, double* mass) {
   const RzMesh& mesh = s.mesh;
-  mass.assign(static_cast<std::size_t>(mesh.nodes()), 0.0);
-  for (int j = 0; j < mesh.nz; ++j)
-    for (int i = 0; i < mesh.nr; ++i) {
-      const int c = mesh.cell(i, j);
-      double m = 0.0;
-      for (const auto& f : s.mats) m += f.mass[c];
-      const std::array<int, 4> nodes = quad_nodes(mesh.nr, i, j);
-      for (int k = 0; k < 4; ++k) mass[nodes[k]] += m * corner_weight(mesh, i, k);
+  // the cells (i - 1, j - 1), (i, j - 1), (i - 1, j), (i, j) in cell order and the node's
+  // corner in each: the sum of a scatter over the cells in cell order, bit for bit
+  static constexpr int kDi[4] = {-1, 0, -1, 0}, kDj[4] = {-1, -1, 0, 0};
+  static constexpr int kCorner[4] = {2, 3, 1, 0};
+  for (int j = j0; j < j1; ++j)
+    for (int i = 0; i <= mesh.nr; ++i) {
+      double sum = 0.0;
+      for (int q = 0; q < 4; ++q) {
+        const int ci = i + kDi[q], cj = j + kDj[q];
+        if (ci < 0 || ci >= mesh.nr || cj < 0 || cj >= mesh.nz) continue;
+        const int c = mesh.cell(ci, cj);
+        double m = 0.0;
+        for (const auto& f : s.mats) m += f.mass[c];
+        sum += m * corner_weight(mesh, ci, kCorner[q]);
+      }
+      mass[mesh.node(i, j)] = sum;
     }
+}
+
+void node_masses(const State2d& s, std::vector<double>& mass) {
+  mass.assign(static_cast<std::size_t>(s.mesh.nodes()), 0.0);
+  node_mass_rows(s, 0, s.mesh.nz + 1, mass.data());
 }
 
 }  // namespace ver::hydro2d

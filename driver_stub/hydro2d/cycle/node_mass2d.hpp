@@ -22,4 +22,8 @@ double corner_weight(const RzMesh& mesh, int i, int k);
 /// Node masses from the cells' masses (all materials), g; `mass` is resized to the nodes.
 void node_masses(const State2d& s, std::vector<double>& mass);
 
+/// node_masses on the node rows [j0, j1) only (mass: one value per node of the mesh), each node
+/// gathered from its cells in cell order, for threads over rows of nodes.
+void node_mass_rows(const State2d& s, int j0, int j1, double* mass);
+
 }  // namespace ver::hydro2d
