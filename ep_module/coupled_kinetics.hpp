@@ -28,23 +28,33 @@ struct KineticResidual {
 
 KineticResidual kinetic_residual(const Frame& f, double theta0, double theta, double r);
 
+/// The sign of G(theta) = F1(theta, r(theta)), r(theta) the root of F2 = 0 at that theta, from F
+/// and J at a point (theta, r) off that curve, or 0 when the point cannot tell. F2 rises in r
+/// with slope J22 = 1 + beta cosh r >= 1, so |r - r(theta)| <= |F2|; F1 moves with r at the
+/// slope J12 = dt psi0 dPi0/dchi / kappa, whose two terms scale with T1 and T2, i.e. by at most
+/// e^|dr| <= 1.65 over |dr| <= 1/2: |G - F1| <= 1.65 |J12 F2|. With |F2| <= 1/2 and |F1| above
+/// 4 |J12 F2|, F1 has G's sign.
+int sign_of_g(const std::array<double, 2>& F, const std::array<double, 4>& J);
+
 struct CoupledSolve {
   double theta = 0.0, chi = 0.0;
   eos::Forces forces;       // at (theta, chi)
-  int iterations = 0;       // Newton (or bisection) steps in theta
-  int evaluations = 0;      // EOS force evaluations (one per iterate)
-  int heat_iterations = 0;  // scalar Newton steps on F2 = 0, warm-started by the 2x2 step
+  int iterations = 0;       // Newton steps in (theta, r)
+  int evaluations = 0;      // EOS force evaluations (one per trial point)
+  int heat_iterations = 0;  // scalar Newton steps on F2 = 0 at the start theta_n
+  int bisections = 0;       // safeguard steps (bisections of the bracket) among `iterations`
   bool converged = false;
 };
 
-/// Newton on (theta, r) from the cell's state at n. Each iterate holds theta and solves F2 = 0
-/// for r exactly (F2 involves no further EOS evaluation once theta is fixed), started from the
-/// previous iterate's 2x2 Newton prediction; the theta step is then the 2x2 Newton step (-F1
-/// over the Schur complement dG/dtheta = J11 - J12 J21 / J22). Safeguard: the nested solve's
-/// exact bracket (theta0, theta_n) or (theta_n, 1), chosen by the sign of F1 at theta_n, with
-/// bisection when Newton leaves it or stalls. Converged when the step in theta is below the
-/// nested solve's tolerance, tol min(theta_n, 1 - theta_n); otherwise not converged, and the
-/// caller falls back to the nested solve.
+/// Newton on (theta, r) from the cell's state at n. At theta_n, F2 = 0 is solved for r
+/// (scalar Newton, heat_exchange.hpp) so that the sign of F1 there is the sign of G(theta_n),
+/// G(theta) = F1 on F2 = 0; from there r is an unknown like theta, with no inner solve: each
+/// step is the 2x2 Newton step. Safeguards: theta stays in the nested solve's exact bracket
+/// (theta0, theta_n) or (theta_n, 1), chosen by the sign of G(theta_n), and a step is halved
+/// until the merit function 0.5 (F1^2 / min(theta_n, 1 - theta_n)^2 + F2^2) falls by Armijo's
+/// fraction. Converged when the Newton step is below the nested solve's tolerances, tol
+/// min(theta_n, 1 - theta_n) in theta and tol in r; otherwise (iteration cap, a step halved
+/// 20 times, an EOS failure) not converged, and the caller falls back to the nested solve.
 CoupledSolve coupled_kinetics(const Frame& f, double theta0);
 
 }  // namespace ver

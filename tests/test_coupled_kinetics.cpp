@@ -97,6 +97,76 @@ TEST(CoupledKinetics, JacobianMatchesCentralDifferences) {
   EXPECT_GT(compacting, 50);
 }
 
+/// r on F2 = 0 at theta by bisection on the residual itself (F2 rises in r; its root lies between
+/// 0 and r_n): a reference that shares no code with the solver's scalar Newton.
+double r_on_curve(const Frame& f, double theta0, double theta) {
+  const KineticResidual at0 = kinetic_residual(f, theta0, theta, 0.0);
+  double lo = std::min(0.0, at0.r_n), hi = std::max(0.0, at0.r_n);
+  for (int i = 0; i < 200 && hi - lo > 1e-15 * std::max(1.0, std::abs(hi)); ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (kinetic_residual(f, theta0, theta, mid).F[1] > 0.0 ? hi : lo) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+/// G(theta) = F1 on F2 = 0.
+double g_of(const Frame& f, double theta0, double theta) {
+  return kinetic_residual(f, theta0, theta, r_on_curve(f, theta0, theta)).F[0];
+}
+
+TEST(CoupledKinetics, SignOfGFromAPointOffTheCurve) {
+  // sign_of_g tells the sign of G(theta) = F1 on F2 = 0 from a point (theta, r) off that curve;
+  // the coupled Newton's bracket narrows by it: wherever it answers, it must be G's sign. Points
+  // on both sides of a root of G (where F1 off the curve can have the other sign) and away from it
+  const Material m = sand();
+  const UpdateConstants k = update_constants(m);
+  const ModelLevels levels;
+  int answered = 0, abstained = 0, near_root = 0, roots = 0;
+  for (const Cell& c : shocked_cells(m, 100, 13)) {
+    Frame f{k, levels, c.in.rho_new, c.isv.S_old, c.in.dt, c.isv.theta, c.isv.chi, {}, c.isv.c};
+    for (int i = 0; i < 5; ++i) f.a[i] = c.isv.e[i] - c.isv.theta * c.isv.lambda[i];
+    const double theta0 = theta0_of_pressure(k.compaction, c.in.p_old);
+    if (!(c.isv.theta > theta0)) continue;
+    // a root of G by bisection in the nested solve's bracket
+    const double g_n = g_of(f, theta0, c.isv.theta);
+    double lo = g_n > 0.0 ? std::max(theta0, 0.0) : c.isv.theta;
+    double hi = g_n > 0.0 ? c.isv.theta : 1.0;
+    for (int i = 0; i < 60; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (g_of(f, theta0, mid) > 0.0 ? hi : lo) = mid;
+    }
+    const double root = 0.5 * (lo + hi);
+    if (!(root > theta0 && root < 1.0 - 1e-6)) continue;
+    ++roots;
+    for (const double offset : {-0.3, -1e-4, -1e-7, -1e-10, 1e-10, 1e-7, 1e-4, 0.3}) {
+      const double theta = root * (1.0 + offset);
+      if (!(theta > theta0 && theta < 1.0)) continue;
+      const double r_star = r_on_curve(f, theta0, theta);
+      const KineticResidual on = kinetic_residual(f, theta0, theta, r_star);
+      ASSERT_TRUE(on.valid);
+      const int g_sign = on.F[0] > 0.0 ? 1 : (on.F[0] < 0.0 ? -1 : 0);
+      for (const double dr : {-0.4, -1e-2, -1e-5, 1e-5, 1e-2, 0.4}) {
+        const KineticResidual x = kinetic_residual(f, theta0, theta, r_star + dr);
+        ASSERT_TRUE(x.valid);
+        const int s = sign_of_g(x.F, x.J);
+        if (s == 0) {
+          ++abstained;
+          continue;
+        }
+        ++answered;
+        near_root += std::abs(offset) < 1e-6;
+        EXPECT_EQ(s, g_sign) << "theta " << theta << " r* " << r_star << " dr " << dr << " F1 "
+                             << x.F[0] << " G " << on.F[0];
+      }
+    }
+  }
+  // measured: 54 roots, 1123 answers (340 of them within 1e-7 of a root), 1247 abstentions
+  EXPECT_GT(roots, 40);
+  EXPECT_GT(answered, 800);   // the bracket narrows without a scalar solve at most points
+  EXPECT_GT(abstained, 800);  // next to a root F1 is within the reach of the r error
+  EXPECT_GT(near_root, 200);  // and answers from right next to a root, where it matters
+}
+
 /// |F1| / min(theta, 1 - theta) and |F2| / max(1, |r|) of the kinetic residual at the
 /// update's (theta, chi) at n+1: r from chi by the residual's own linear map chi(r).
 double residual_at(const Material& m, const Cell& c, double theta, double chi) {
