@@ -191,8 +191,17 @@ CoupledSolve coupled_kinetics(const Frame& f, double theta0) {
 
   // the start: theta_n, r on F2 = 0 to kStartTolerance, or to the tolerance where that point
   // cannot tell the sign of G(theta_n)
-  if (!at(*p, f.theta_old) || !onto_curve(f, c, *p, 0.0, kStartTolerance, out.heat_iterations))
-    return out;
+  if (!at(*p, f.theta_old)) return out;
+  if (!(p->a.psi > 0.0)) {
+    // theta_n at or below theta0(p): psi0 = 0, so G(theta_n) = 0 and theta stays; r on F2 = 0
+    const RatioSolve s =
+        solve_temperature_ratio(p->a.r_n, p->a.beta, r_tol, f.levels.solver.max_iterations);
+    out.heat_iterations += s.iterations;
+    if (!s.converged) return out;
+    p->r = s.x;
+    return done(*p);
+  }
+  if (!onto_curve(f, c, *p, 0.0, kStartTolerance, out.heat_iterations)) return out;
   if (sign_of_g(p->x.F, p->x.J) == 0 && !onto_curve(f, c, *p, p->r, r_tol, out.heat_iterations))
     return out;
   // The bracket, exact as in the nested solve: G(theta_n) > 0 puts the root in
