@@ -39,22 +39,24 @@ int sign_of_g(const std::array<double, 2>& F, const std::array<double, 4>& J);
 struct CoupledSolve {
   double theta = 0.0, chi = 0.0;
   eos::Forces forces;       // at (theta, chi)
-  int iterations = 0;       // Newton steps in (theta, r)
-  int evaluations = 0;      // EOS force evaluations (one per trial point)
-  int heat_iterations = 0;  // scalar Newton steps on F2 = 0 at the start theta_n
+  int iterations = 0;       // Newton (or bisection) steps in (theta, r)
+  int evaluations = 0;      // EOS force evaluations along theta (one per trial point)
+  int heat_iterations = 0;  // scalar Newton steps on F2 = 0 (start, bisections, the end)
   int bisections = 0;       // safeguard steps (bisections of the bracket) among `iterations`
   bool converged = false;
 };
 
-/// Newton on (theta, r) from the cell's state at n. At theta_n, F2 = 0 is solved for r
-/// (scalar Newton, heat_exchange.hpp) so that the sign of F1 there is the sign of G(theta_n),
-/// G(theta) = F1 on F2 = 0; from there r is an unknown like theta, with no inner solve: each
-/// step is the 2x2 Newton step. Safeguards: theta stays in the nested solve's exact bracket
-/// (theta0, theta_n) or (theta_n, 1), chosen by the sign of G(theta_n), and a step is halved
-/// until the merit function 0.5 (F1^2 / min(theta_n, 1 - theta_n)^2 + F2^2) falls by Armijo's
-/// fraction. Converged when the Newton step is below the nested solve's tolerances, tol
-/// min(theta_n, 1 - theta_n) in theta and tol in r; otherwise (iteration cap, a step halved
-/// 20 times, an EOS failure) not converged, and the caller falls back to the nested solve.
+/// Newton on (theta, r) from the cell's state at n. theta_n at or below theta0 (psi0 = 0):
+/// theta stays and F2 = 0 is solved for r alone. Otherwise r is solved on F2 = 0 at theta_n to
+/// a loose step (scalar Newton, heat_exchange.hpp), enough for sign_of_g to tell the sign of
+/// G(theta_n) (else to the tolerance); from there every step is the 2x2 Newton step in (theta,
+/// r), with no inner solve. Safeguard: theta stays in the nested solve's exact bracket
+/// (theta0, theta_n) or (theta_n, 1), chosen by the sign of G(theta_n) and narrowed by every
+/// point whose sign of G is known; a Newton step that leaves it or does not halve the previous
+/// theta step is replaced by bisection (r from the tangent where that point tells G's sign,
+/// else on F2 = 0). Converged when the Newton step in theta is below the nested solve's
+/// tolerance, tol min(theta_n, 1 - theta_n); r then on F2 = 0 to tol. Otherwise (iteration
+/// cap, an EOS failure) not converged, and the caller falls back to the nested solve.
 CoupledSolve coupled_kinetics(const Frame& f, double theta0);
 
 }  // namespace ver
