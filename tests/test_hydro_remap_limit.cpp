@@ -70,7 +70,7 @@ TEST(HydroRemapLimit, NodeLossesAreNonNegativeOnASteepRampAndEnergyIsConserved) 
   int limited = 0;
   double ke_max = 0.0, loss_min = 0.0, loss_sum = 0.0;
   for (int i = 0; i <= n; ++i) {
-    limited += h.node_limited[i];
+    limited += h.node_blend[i] < 1.0 ? 1 : 0;
     ke_max = std::max(ke_max, 0.5 * h.node_mass[i] * s.u[i] * s.u[i]);
   }
   for (int i = 0; i <= n; ++i) {

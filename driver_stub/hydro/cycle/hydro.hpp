@@ -63,7 +63,8 @@ struct Hydro {
   std::vector<double> power_lagrange;  // remap: sigma du of the Lagrangian cells at n+1
   std::vector<double> work_materials;  // M de of the cell's materials in the Lagrangian step
   std::vector<double> centre_u;        // remap: the velocity each cell centre's mass flux carries
-  std::vector<char> node_limited;      // remap: 1 where a node's outgoing fluxes are donor-cell
+  std::vector<double> centre_full;     // remap: its van Leer value, before the loss limiter
+  std::vector<double> node_blend;      // remap: 1 van Leer, 0 donor cell, of a node's outflows
   HostClocks clocks;                   // wall time of the host materials' block calls (timing.json)
   double t_calls = 0.0;  // the time of the materials' block calls: t(n+1) during a step (cycle.cpp)
   int nmat() const { return static_cast<int>(materials.size()); }

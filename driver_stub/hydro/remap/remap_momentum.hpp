@@ -9,8 +9,8 @@
 namespace ver::hydro {
 
 /// Before finish_materials: the Lagrangian node momenta and their fluxes (h.node_momentum; the
-/// velocity each centre's flux carries in h.centre_u, donor-cell from the nodes in
-/// h.node_limited, whose loss would otherwise be negative), and
+/// velocity each centre's flux carries in h.centre_u, blended towards donor cell by the factor
+/// h.node_blend of the nodes whose loss would otherwise be negative), and
 /// in h.node_ke the node kinetic energies 0.5 M u^2 plus what the fluxes carry in (0.5 Phi
 /// u_face^2), less what they carry out, the boundary faces too.
 void momentum_fluxes(Hydro& h);
