@@ -1,8 +1,28 @@
 #include "driver_stub/hydro/remap/remap_energy.hpp"
 
+#include <algorithm>
+
 #include "driver_stub/hydro/cycle/kick.hpp"
 
 namespace ver::hydro {
+
+namespace {
+
+/// Gives `heat` (erg/cm2) to the materials of cell j, of mass m: a gain by mass (the same erg/g
+/// each); a loss in proportion to their internal energy, by mass only when none holds any. By
+/// mass, a cold trace (e = 0) that the sharing rule let take a mixed cell's expansion paid
+/// -p_cell dV / m_cell per gram, which it does not have, at every step length (docs/host.md
+/// section 5, "A cold trace"; the 2D host's rule, docs/host2d.md).
+void heat_cell(State& s, int j, double heat, double m) {
+  double held = 0.0;
+  for (const MaterialField& f : s.mats)
+    if (f.mass[j] > 0.0) held += std::max(f.mass[j] * f.e[j], 0.0);
+  const bool by_energy = heat < 0.0 && held > 0.0;
+  for (MaterialField& f : s.mats)
+    if (f.mass[j] > 0.0) f.e[j] += by_energy ? heat * std::max(f.e[j], 0.0) / held : heat / m;
+}
+
+}  // namespace
 
 void return_kinetic_energy(Hydro& h) {
   State& s = h.state;
@@ -63,8 +83,7 @@ void complete_lagrangian_work(Hydro& h, double dt) {
     if (!(m > 0.0)) continue;
     const double dv = h.v_new[j] - h.v_old[j];  // dt du
     const double heat = 0.5 * (h.sigma[j] * dv + dt * h.power_lagrange[j]) - h.work_materials[j];
-    for (auto& f : s.mats)
-      if (f.mass[j] > 0.0) f.e[j] += heat / m;
+    heat_cell(s, j, heat, m);
     s.balance.remap_lagrangian_work += heat;
   }
 }
@@ -79,8 +98,7 @@ void centre_remap_energy(Hydro& h, double dt) {
     const double m = cell_mass(s, j);
     if (!(m > 0.0)) continue;
     const double heat = 0.5 * dt * (sigma[j] * (s.u[j + 1] - s.u[j]) - h.power_lagrange[j]);
-    for (auto& f : s.mats)
-      if (f.mass[j] > 0.0) f.e[j] += heat / m;
+    heat_cell(s, j, heat, m);
     s.balance.remap_centring += heat;
   }
 }
