@@ -8,10 +8,13 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "driver_stub/hydro/input/deck_error.hpp"
 #include "driver_stub/hydro2d/cycle/host2d.hpp"
 #include "driver_stub/hydro2d/input/deck2d.hpp"
+#include "driver_stub/hydro2d/output/restart2d.hpp"
 #include "driver_stub/hydro2d/run/run2d.hpp"
 #include "tests/test_hydro2d_support.hpp"
 #include "tests/test_hydro_support.hpp"
@@ -84,6 +87,38 @@ TEST(Hydro2dDeck, DvmaxReachesTheTimeStepAndDefaultsToTheTwoDimensionalLimit) {
   const std::string control = "mode = lagrangian";
   deck.replace(deck.find(control), control.size(), control + "  dvmax = 0.05");
   EXPECT_DOUBLE_EQ(ver::hydro2d::parse_deck2d(deck, "rz.in").setup.control.dv_max, 0.05);
+}
+
+TEST(Hydro2dDeck, MfminIsReadCheckedAndInTheSetUpHashOnlyWhenGiven) {
+  const auto plain = ver::hydro2d::parse_deck2d(kDeck, "rz.in").setup;
+  EXPECT_EQ(plain.control.mf_min, 0.0);
+  const auto with = [](const std::string& words) {
+    std::string deck = kDeck;  // at the end of the control line
+    const std::string control = "edit = 1.0e-7";
+    deck.replace(deck.find(control), control.size(), control + "  " + words);
+    return deck;
+  };
+  const auto set = ver::hydro2d::parse_deck2d(with("mfmin = 1e-9"), "rz.in").setup;
+  EXPECT_EQ(set.control.mf_min, 1e-9);
+  EXPECT_EQ(set.control.cfl, plain.control.cfl);  // the rest of the line is still read
+  // 0 (the default) is not hashed: the dumps of the set-ups without it stay valid
+  auto zero = plain;
+  zero.control.mf_min = 0.0;
+  EXPECT_EQ(ver::hydro2d::setup_hash2d(zero), ver::hydro2d::setup_hash2d(plain));
+  EXPECT_NE(ver::hydro2d::setup_hash2d(set), ver::hydro2d::setup_hash2d(plain));
+  for (const auto& [words, want] : std::vector<std::pair<std::string, std::string>>{
+           {"mfmin = 2e-3", "rz.in:4: keyword 'mfmin': 2e-3 is outside the allowed range"},
+           {"mfmin = -1e-9", "rz.in:4: keyword 'mfmin': -1e-9 is outside the allowed range"},
+           {"mfmin = tiny", "rz.in:4: keyword 'mfmin': 'tiny' is not a finite number"},
+           {"mfmin", "rz.in:4: keyword 'mfmin': a value is missing"},
+           {"mfmin = 1e-9  mfmin = 1e-8", "rz.in:4: keyword 'mfmin': given twice"}}) {
+    try {
+      ver::hydro2d::parse_deck2d(with(words), "rz.in");
+      ADD_FAILURE() << "no error for " << words;
+    } catch (const ver::hydro::DeckError& e) {
+      EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Hydro2dDeck, ShippedDecksReadAndSetUp) {

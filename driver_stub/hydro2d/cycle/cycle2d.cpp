@@ -56,6 +56,7 @@ Remap2dOptions remap_options(const Host2d& h) {
   const Control2d& ctl = h.setup.control;
   Remap2dOptions o;
   o.vf_min = ctl.vf_min;
+  o.mf_min = ctl.mf_min;
   o.debar = ctl.debar;
   o.lvira = ctl.lvira;
   o.pool = h.pool.get();
@@ -77,6 +78,9 @@ void add_report(Remap2dReport& sum, const Remap2dReport& r) {
   sum.first_order_faces += r.first_order_faces;
   sum.lvira_iterations_max = std::max(sum.lvira_iterations_max, r.lvira_iterations_max);
   sum.lvira_unconverged += r.lvira_unconverged;
+  sum.discards += r.discards;
+  sum.discarded_mass += r.discarded_mass;
+  sum.discarded_energy += r.discarded_energy;
 }
 
 Failure2d attempt(Host2d& h, double dt, Remap2dReport& remap) {

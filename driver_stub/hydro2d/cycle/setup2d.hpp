@@ -97,9 +97,13 @@ struct Control2d {
   // follow the sides (axis and wall: wall, free: void, transmissive: the edge cell's content)
   bool eulerian = false;
   double vf_min = 1e-10;  // the remap's smallest volume fraction (smaller ones are removed)
-  bool debar = true;      // the kinetic energy the remap loses goes to the internal energy
-  bool lvira = false;     // LVIRA interface normals instead of Youngs' (remap/lvira.hpp)
-  int block = 256;        // NBLK: the largest block of cells per VER hook call (as in 1D)
+  // the remap's smallest mass fraction: a smaller one is discarded, its volume, mass and
+  // energy given to the cell's other materials (remap/trace_discard.hpp; 0: none); the time
+  // step skips such a material too
+  double mf_min = 0.0;
+  bool debar = true;   // the kinetic energy the remap loses goes to the internal energy
+  bool lvira = false;  // LVIRA interface normals instead of Youngs' (remap/lvira.hpp)
+  int block = 256;     // NBLK: the largest block of cells per VER hook call (as in 1D)
 };
 
 struct Setup2d {

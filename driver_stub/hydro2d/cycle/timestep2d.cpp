@@ -8,6 +8,7 @@
 #include "driver_stub/hydro/cycle/step_limits.hpp"
 #include "driver_stub/hydro2d/cycle/rows2d.hpp"
 #include "driver_stub/hydro2d/mesh/volume_gradient.hpp"
+#include "driver_stub/hydro2d/remap/trace_discard.hpp"
 
 namespace ver::hydro2d {
 
@@ -25,10 +26,17 @@ Step2d rows_dt(const Host2d& h, int j0, int j1) {
   for (int j = j0; j < j1; ++j)
     for (int i = 0; i < m.nr; ++i) {
       const int c = m.cell(i, j);
-      double c2 = 0.0;
+      double c2 = 0.0, cell_mass = 0.0;
       bool filled = false;
+      // Eulerian mode: a trace below the remap's mass fraction (Control2d::mf_min) sets no
+      // step (the remap discards it: only a set-up's can be left)
+      const double mf_min = ctl.eulerian ? ctl.mf_min : 0.0;
+      if (mf_min > 0.0)
+        for (const auto& f : s.mats)
+          if (f.present(c)) cell_mass += f.mass[c];
       for (const auto& f : s.mats) {
         if (!f.present(c) || !(f.rho[c] > 0.0)) continue;
+        if (is_trace(f.mass[c], cell_mass, mf_min)) continue;
         filled = true;
         c2 = std::max({c2, f.cs[c] * f.cs[c], f.usm[c] / f.rho[c]});
       }

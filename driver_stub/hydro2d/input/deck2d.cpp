@@ -223,16 +223,33 @@ void parse_diatom2d(std::string_view file, const hydro::Block& block, Parse& p) 
   });
 }
 
-/// The control block without its 2D key `limiter = on | off` (the edge viscosity's limiter,
-/// on by default; off: the 1D host's viscosity without a limiter), which is read into `c`; the
-/// rest is the 1D host's control block.
-hydro::Block control_without_limiter(const hydro::Block& block, Control2d& c) {
+/// The control block without its 2D keys, which are read into `c`: `limiter = on | off` (the
+/// edge viscosity's limiter, on by default; off: the 1D host's viscosity without a limiter)
+/// and `mfmin = X` (the remap's smallest mass fraction, remap/trace_discard.hpp; 0, the
+/// default: none); the rest is the 1D host's control block.
+hydro::Block control_without_2d_keys(std::string_view file, const hydro::Block& block,
+                                     Control2d& c) {
   hydro::Block rest = block;
   rest.lines.clear();
+  std::set<std::string> seen;
   for (const hydro::DeckLine& line : block.lines) {
     hydro::DeckLine kept{line.number, {}};
     for (std::size_t t = 0; t < line.tokens.size(); ++t) {
       const Token& key = line.tokens[t];
+      if (key.lower == "mfmin") {
+        std::vector<Token> words{key};
+        if (t + 1 < line.tokens.size()) words.push_back(line.tokens[++t]);
+        try {
+          Cursor in(file, words, line.number);
+          in.next();
+          in.once(key, seen, "block 'control'");
+          c.mf_min = in.number(key, {0.0, 1e-3});
+        } catch (const hydro::DeckError& e) {
+          if (block.errors == nullptr) throw;
+          block.errors->add(e.what());
+        }
+        continue;
+      }
       if (key.lower != "limiter") {
         kept.tokens.push_back(key);
         continue;
@@ -371,7 +388,8 @@ Deck2d parse_deck2d(std::string_view text, std::string_view file) {
             for (const auto& t : line.tokens)
               deck.title += (deck.title.empty() ? "" : " ") + t.text;
         } else if (b.name == "control") {
-          hydro::parse_control(file, control_without_limiter(b, p.out.setup.control), deck.control);
+          hydro::parse_control(file, control_without_2d_keys(file, b, p.out.setup.control),
+                               deck.control);
         } else if (b.name == "mesh") {
           parse_mesh2d(file, b, p);
         } else if (b.name == "eos") {

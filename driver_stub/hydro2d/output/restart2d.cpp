@@ -195,6 +195,8 @@ std::uint64_t setup_hash2d(const Setup2d& s) {
                       c.dt_growth, c.retries);
   text += fmt::format("eulerian {} {:.17g} {} {} block {}\n", c.eulerian ? 1 : 0, c.vf_min,
                       c.debar ? 1 : 0, c.lvira ? 1 : 0, c.block);
+  // only when set: the hash, and so the dumps, of the set-ups without it stay what they were
+  if (c.mf_min > 0.0) text += fmt::format("mfmin {:.17g}\n", c.mf_min);
   text += fmt::format("forces {}\n", c.area_weighted ? "area-weighted" : "control-volume");
   for (const Region2d& g : s.regions)
     text += fmt::format(

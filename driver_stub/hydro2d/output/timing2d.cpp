@@ -32,6 +32,8 @@ void write_timing2d(const std::filesystem::path& path, const Host2d& h, double w
       static_cast<double>(h.state.mesh.cells()) * static_cast<double>(h.state.cycle);
   j["cell_updates_per_second"] = wall_seconds > 0.0 ? updates / wall_seconds : 0.0;
   j["mode"] = h.setup.control.eulerian ? "eulerian" : "lagrangian";
+  if (h.setup.control.eulerian)  // the traces the remap discarded (Control2d::mf_min)
+    j["discards"] = h.remap_totals.discards;
   j["parts"] = {{"timestep", part(h.clocks.timestep)},
                 {"lagrange", part(h.clocks.lagrange)},
                 {"remap", part(h.clocks.remap)},

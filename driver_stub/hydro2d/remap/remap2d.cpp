@@ -36,6 +36,9 @@ Remap2dReport remap2d(State2d& s, const std::vector<hydro::Material>& materials,
   }
   report.most_negative_loss = return_kinetic_energy(s, w, options.debar, options.edges);
   report.first_order_faces = w.first_order_faces;
+  report.discards = w.discards.count;
+  report.discarded_mass = w.discards.mass;
+  report.discarded_energy = w.discards.energy;
   for (int j = 0; j <= m.nz; ++j)
     for (int i = 0; i <= m.nr; ++i) {
       s.r[m.node(i, j)] = m.r[i];

@@ -19,7 +19,10 @@ namespace ver::hydro2d {
 
 struct Remap2dOptions {
   double vf_min = 1e-10;  // smaller volume fractions are removed at the end (and counted)
-  bool debar = true;      // the kinetic energy the momentum remap removes goes to the cells
+  // smaller mass fractions are discarded at the end, their volume, mass and energy given to the
+  // cell's other materials (trace_discard.hpp; 0: none)
+  double mf_min = 0.0;
+  bool debar = true;  // the kinetic energy the momentum remap removes goes to the cells
   // node velocities carried van Leer limited (second order); false: the upwind node's
   // (donor cell), whose loss is >= 0 at every node (remap_energy2d.hpp)
   bool momentum_second_order = true;
@@ -53,6 +56,9 @@ struct Remap2dReport {
   long first_order_faces = 0;       // dual faces the momentum safeguard set to donor cell
   int lvira_iterations_max = 0;     // the most one LVIRA search took (options.lvira)
   long lvira_unconverged = 0;       // searches that ended at the cap
+  long discards = 0;                // traces discarded by options.mf_min (material-cell pairs)
+  double discarded_mass = 0.0;      // their mass, g, and internal energy, erg, given to the
+  double discarded_energy = 0.0;    // other materials of their cells
 };
 
 /// Remaps s (nodes at their Lagrangian positions, the fields of the moved cells: the contract

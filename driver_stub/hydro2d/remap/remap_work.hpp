@@ -10,6 +10,7 @@
 #include "driver_stub/hydro/cycle/block_pool.hpp"
 #include "driver_stub/hydro/materials/material.hpp"
 #include "driver_stub/hydro2d/cycle/state2d.hpp"
+#include "driver_stub/hydro2d/remap/trace_discard.hpp"
 
 namespace ver::hydro2d {
 
@@ -61,6 +62,7 @@ struct Remap2dWork {
   std::vector<double> line_phi, line_ur, line_uz;  // per dual face of one node line
   std::vector<char> line_first;                    // the face carries the donor's velocity
   long first_order_faces = 0;                      // faces the safeguard set to donor cell
+  DiscardSums discards;                            // the last sweep's (trace_discard.hpp)
   Remap2dWork(const State2d& s, const std::vector<hydro::Material>& materials);
 };
 

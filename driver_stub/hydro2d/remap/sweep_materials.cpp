@@ -204,6 +204,7 @@ void material_sweep(State2d& s, const std::vector<hydro::Material>& materials, c
         f.rho[c] = mass / f.vol[c];
         f.e[c] = a.e[c] / mass;
       }
+      if (last && options.mf_min > 0.0) discard_traces(s, materials, c, options.mf_min, w.discards);
     }
 }
 

@@ -15,7 +15,8 @@ namespace ver::hydro2d {
 /// and adds what enters (from the edges' exterior, Remap2dOptions::edges) and leaves through
 /// the mesh's edges to the balance; then each cell takes its new
 /// volume (the last sweep: the fixed one, volume fractions below vf_min removed and counted,
-/// round-off overfills and gaps below 1e-9 closed as in 1D) and w.v_cur follows.
+/// round-off overfills and gaps below 1e-9 closed as in 1D, then mass fractions below
+/// mf_min discarded into the cell's other materials: trace_discard.hpp) and w.v_cur follows.
 void material_sweep(State2d& s, const std::vector<hydro::Material>& materials, const Axis& axis,
                     const Remap2dOptions& options, Remap2dWork& w, bool last);
 

@@ -125,7 +125,11 @@ std::string summary2d(const Deck2d& d, const Host2d& h, const hydro::Provenance&
   if (h.setup.control.eulerian)
     j["remap"] = {{"cuts", h.remap_totals.cuts},
                   {"cut_failures", h.remap_totals.cut_failures},
-                  {"first_order_faces", h.remap_totals.first_order_faces}};
+                  {"first_order_faces", h.remap_totals.first_order_faces},
+                  {"mfmin", h.setup.control.mf_min},
+                  {"discards", h.remap_totals.discards},
+                  {"discarded_mass", h.remap_totals.discarded_mass},
+                  {"discarded_energy", h.remap_totals.discarded_energy}};
   const Series2d& series = *run.series;
   Json out = Json::array(), cells = Json::array(), tracers = Json::array();
   for (std::size_t k = 0; k < series.entries.size(); ++k) {
