@@ -109,7 +109,7 @@ h2::Host2d eulerian_two_gases(double mf_min, int threads = 1) {
 }
 
 constexpr double kEnd = 0.3;
-constexpr double kMfMin = 1e-6;
+constexpr double kMfMin = 1e-4;
 
 TEST(Hydro2dTraceDiscard, NoTraceLeftAfterAnyCycleAndEnergyAndMassToRoundOff) {
   auto off = eulerian_two_gases(0.0);

@@ -6,6 +6,8 @@
 // materials in proportion to their internal energy. By mass it took a share of about
 // p_cell dV / m_cell per gram from the trace, which has none (e = 0): its energy went negative
 // at every step length, the cycle's cuts never helped and the scene's step fell to 1e-17 s.
+// A trace in a compressed cell gets the viscous heat by mass (not by its share of the
+// compression, which was all of it).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -63,6 +65,60 @@ TEST(Hydro2dTraceMaterial, ColdTraceInAnExpandingCellKeepsItsEnergy) {
   EXPECT_GE(cold.e[c], 0.0);
   // its own work at zero pressure is zero: nothing else reaches it
   EXPECT_EQ(cold.e[c], 0.0);
+  EXPECT_LT(std::abs(ver::hydro2d::energy_error(h.state)), 1e-13);
+}
+
+/// The same three cells, the middle one compressed (u_r = 1e4 and -1e4 cm/s at r = 1 and 2):
+/// the edge viscosity heats it; its trace (1e-19 g/cm3 at 1e5 erg/g in 10 % of the volume, a
+/// modulus of 1e-20 of the hot gas's) takes the whole compression by the sharing rule's V/K.
+ver::hydro2d::Host2d compressed_cell_with_trace() {
+  auto h = expanding_cell_with_cold_trace();
+  auto& st = h.state;
+  const int c = st.mesh.cell(1, 0);
+  const double v = st.mesh.cell_volume(1, 0);
+  auto& hot = st.mats[0];
+  auto& trace = st.mats[1];
+  hot.vol[c] = 0.9 * v;
+  hot.rho[c] = hot.mass[c] / hot.vol[c];
+  trace.vol[c] = 0.1 * v;
+  trace.rho[c] = 1e-19;
+  trace.mass[c] = trace.rho[c] * trace.vol[c];
+  trace.e[c] = 1e5;
+  for (int j = 0; j <= st.mesh.nz; ++j) {
+    st.ur[st.mesh.node(1, j)] = 1e4;
+    st.ur[st.mesh.node(2, j)] = -1e4;
+  }
+  EXPECT_FALSE(ver::hydro2d::finish_thermo2d(h).failed);
+  const auto t = ver::hydro2d::totals(st);
+  st.initial_mass = t.mass;
+  st.initial_energy = t.total();
+  return h;
+}
+
+// The viscous heat by mass (energy2d.cpp): by the share of the compression the trace, the only
+// material compressed, took the cell's whole heat, about q dV / m_trace = 1e24 erg/g per step;
+// in the buried-charge scene (Run8, 0.5 cm cells, cell (13, 143) at 112 us) an air trace of
+// 1.2e-22 g took 4.2e6 erg in one step (e = 3.6e28 erg/g) and set a step of 1.5e-15 s.
+TEST(Hydro2dTraceMaterial, TraceInACompressedCellGetsItsHeatByMass) {
+  auto h = compressed_cell_with_trace();
+  const int c = h.state.mesh.cell(1, 0);
+  const double v0 = h.state.mats[1].vol[c], e0 = h.state.mats[1].e[c];
+  const double hot_e0 = h.state.mats[0].e[c];
+  ver::hydro2d::CycleReport2d report;
+  ASSERT_NO_THROW(report = ver::hydro2d::run_cycle2d(h, 1.0));
+  const auto& hot = h.state.mats[0];
+  const auto& trace = h.state.mats[1];
+  const double squeeze = v0 / trace.vol[c];
+  std::printf(
+      "[ ] dt %.3e s, %d attempt(s), q %.3g; the trace: volume / %.3g, e %.3g -> %.3g "
+      "erg/g; the hot gas: e + %.3g erg/g\n",
+      report.step.dt, report.attempts, h.state.q[c], squeeze, e0, trace.e[c], hot.e[c] - hot_e0);
+  EXPECT_GT(h.state.q[c], 0.0);  // the viscosity works
+  EXPECT_GT(squeeze, 1.5);       // the trace takes the compression
+  // its own p dV (adiabatic: e (V0 / V)^0.4, less in the step's midpoint rule) and at most the
+  // hot gas's specific heat: nothing scales with 1 / m_trace
+  EXPECT_LT(trace.e[c], e0 * std::pow(squeeze, 0.4) + 2.0 * (hot.e[c] - hot_e0));
+  EXPECT_GT(trace.e[c], e0);
   EXPECT_LT(std::abs(ver::hydro2d::energy_error(h.state)), 1e-13);
 }
 

@@ -49,16 +49,14 @@ Failure2d update_rows(Host2d& h, double dt, int j0, int j1, double& removed) {
         mass += f.mass[c];
       }
       hydro::share_volume(nm, w.v0[c], w.v1[c], vm, pm, km);
-      double assigned = 0.0, compressed = 0.0;
+      double assigned = 0.0;
       for (int k = 0; k < nm; ++k) {
         const hydro::MaterialField& f = s.mats[k];
         if (!f.present(c)) continue;
         if (!(vm[k] > 0.0)) {
           return hydro::failure_at(k, c, "material volume not positive after the move");
         }
-        const double dv = vm[k] - f.vol[c];
-        assigned -= w.mats[k].p_half[c] * dv;
-        compressed += std::max(-dv, 0.0);
+        assigned -= w.mats[k].p_half[c] * (vm[k] - f.vol[c]);
       }
       const double remainder = -work_p - assigned;
       // the deviator's work: each material its own part (its share of the cell's mean
@@ -81,19 +79,21 @@ Failure2d update_rows(Host2d& h, double dt, int j0, int j1, double& removed) {
         const double mr = 0.5 * (w.ur0[n] + s.ur[n]), mz = 0.5 * (w.uz0[n] + s.uz[n]);
         kinetic = std::max(kinetic, 0.5 * (mr * mr + mz * mz));
       }
-      // each material's own work and heat; the rest (the cell's work beyond its materials'
-      // p dV, the deviator's round-off) by mass, or, when it takes energy, from the materials
-      // in proportion to their internal energy: a material without energy (a cold gas left in
-      // the products, e = 0) cannot pay a share that does not shrink with its mass or the step
+      // each material's own work and its heat; the rest (the cell's work beyond its
+      // materials' p dV, the deviator's round-off) by mass, or, when it takes energy, from the
+      // materials in proportion to their internal energy: a material without energy (a cold
+      // gas left in the products, e = 0) cannot pay a share that does not shrink with its mass
+      // or the step. The heat by mass: the edge viscosity is the cell's density's, each
+      // material's part of it its partial density's, under the cell's strain; by the share of
+      // the compression a zero-mass trace, which takes the whole compression by the sharing
+      // rule's V/K, took the whole heat (1e28 erg/g in the buried-charge scene, issue 18)
       double own[hydro::kMaxMaterials] = {}, share[hydro::kMaxMaterials] = {};
       double held = 0.0;
       for (int k = 0; k < nm; ++k) {
         const hydro::MaterialField& f = s.mats[k];
         if (!f.present(c)) continue;
         const double dv = vm[k] - f.vol[c];
-        const double heat_share =
-            compressed > 0.0 ? std::max(-dv, 0.0) / compressed : f.mass[c] / mass;
-        own[k] = -w.mats[k].p_half[c] * dv + heat * heat_share + dev_part[k];
+        own[k] = -w.mats[k].p_half[c] * dv + heat * (f.mass[c] / mass) + dev_part[k];
         share[k] = std::max(f.mass[c] * f.e[c] + own[k], 0.0);
         held += share[k];
       }

@@ -7,8 +7,9 @@
 //  - what the cell's pressure forces did beyond that (the compatible remainder: the forces'
 //    volume change against the exact one, O(dt^3), and in a mixed cell the work of the mean
 //    pressure against the materials' own) goes to the materials by mass;
-//  - the viscous heat goes to the materials by their share of the compression (by mass when
-//    no material is compressed);
+//  - the viscous heat goes to the materials by mass (the edge viscosity is the cell density's;
+//    by the share of the compression a zero-mass trace taking the whole compression by the
+//    sharing rule took the whole heat: docs/host2d.md, "A hot trace");
 //  - the stress deviator's work (deviator2d.hpp): each material the work of its share
 //    V_m s_m / V_c of the cell's mean deviator (the forces are linear in it), the round-off rest
 //    by mass.
