@@ -22,6 +22,7 @@ RHO_C4 = 1.601
 RHO_NYLON = 1.14
 RHO_AIR, P_AIR = 1.18917e-3, 1.0e6  # 1 bar, 293 K (data/materials/README.md)
 RHO_SAND, RHO0G, RHOS = 1.57, 0.00121107266, 2.2
+MFMIN = 1e-9  # the remap's mass-fraction discard (docs/host2d.md, "A trace by its mass fraction")
 
 # The report's Table 2 (Bergeron, Walker and Coffey 1998): shot, time us, DOB cm.
 TABLE2 = {8: [("12-1", 230.9), ("12-2", 301.1), ("13-1", 351.0), ("13-2", 401.1),
@@ -48,7 +49,7 @@ def fmt(x):
     return f"{x:.6g}"
 
 
-def deck(run, cell, case, tstop=None, quick=False, vpdata="../VP_data"):
+def deck(run, cell, case, tstop=None, quick=False, vpdata="../VP_data", mfmin=MFMIN):
     dob, kind, row, what = RUNS[run]
     # dz = cell, dr = 0.8 cell: with a cell of 1 cm / k every length of the set-up is a whole
     # number of cells (3.2 and 44 cm in r; 2, 3, 8, 20 and 70 cm in z)
@@ -116,11 +117,16 @@ def deck(run, cell, case, tstop=None, quick=False, vpdata="../VP_data"):
     w("* vfmin = 1e-4 (default 1e-10): with the default the remap keeps air slivers of 1e-9 in the")
     w("*   surface cells whose predictor volume goes negative; the steps are cut again and again")
     w("*   and dt falls to 5e-9 s by 19 us (docs/buried_charge.md section 5).")
+    if mfmin > 0.0:
+        w(f"* mfmin = {mfmin:.6g} (default 0): a material below this mass fraction of a cell is")
+        w("*   discarded by the remap into the cell's other materials (docs/host2d.md, \"A trace")
+        w("*   by its mass fraction\"): zero-mass air traces kept by vfmin set no step.")
     w("* Eulerian (the sand and the air mix). Edit times: the Table 2 times of this depth (us): "
       + ", ".join(fmt(t) for t in times) + ".")
     w(f"title Buried charge Run{run}: C-4 at a depth of {dob} cm in sand ({kind})")
     w("control")
-    w(f"  tstop = {tstop:.6g}  cfl = 0.5  mode = eulerian  vfmin = 1e-4  progress = 200")
+    mf = f"  mfmin = {mfmin:.6g}" if mfmin > 0.0 else ""
+    w(f"  tstop = {tstop:.6g}  cfl = 0.5  mode = eulerian  vfmin = 1e-4{mf}  progress = 200")
     w("endcontrol")
     w("mesh")
     w(f"  geometry = rz  r1 = {fmt(r1)}  z1 = {fmt(z1)}  nr = {nr}  nz = {n_sand + n_air}")
@@ -180,15 +186,19 @@ def main():
     ap.add_argument("--vpdata", default="../VP_data",
                     help="the VP_data file as the decks name it (default ../VP_data: data/decks2d)")
     ap.add_argument("--quick", action="store_true", help="the CI deck (the Run7 set, small, 20 us)")
+    ap.add_argument("--mfmin", type=float, default=MFMIN,
+                    help=f"the remap's mass-fraction discard (default {MFMIN:g}; 0: off)")
     a = ap.parse_args()
     if not a.cell > 0.0:
         sys.exit("--cell: must be > 0")
+    if not 0.0 <= a.mfmin <= 1e-3:
+        sys.exit("--mfmin: must be in [0, 1e-3]")
     os.makedirs(a.out, exist_ok=True)
     runs = [7] if a.quick else [int(r) for r in a.runs.split(",")]
     for run in runs:
         if run not in RUNS:
             sys.exit(f"--runs: no run {run} (allowed: {sorted(RUNS)})")
-        name, text = deck(run, a.cell, a.case, a.tstop, a.quick, a.vpdata)
+        name, text = deck(run, a.cell, a.case, a.tstop, a.quick, a.vpdata, a.mfmin)
         path = os.path.join(a.out, name + ".in")
         with open(path, "w") as f:
             f.write(text)
