@@ -6,13 +6,18 @@
 #
 #   tools/buried-charge.sh [--quick] [--cell DZ] [--runs 1,2,3,4,6,7,8,9] [--tstop S]
 #                          [--threads N] [--out DIR] [--ver PATH] [--reuse]
+#                          [--stall-dt S] [--keep-going]
 #
 # --reuse: a run folder whose summary.json says completed is extracted, not run again.
+# --stall-dt S: a run whose progress line shows dt < S s is interrupted (SIGINT: a restart dump)
+# and counted as stalled; --keep-going: a run that fails or stalls does not stop the set (the
+# edits it wrote are extracted). Per run, OUT/runs.csv: status, time reached, cycles, wall and
+# CPU seconds, cell updates per second, energy balance, mass change, steps cut, smallest step.
 # --quick: the CI check (one small deck, 1 cm cells, 30 us: seconds); the defaults: every run
 # on dz = 0.5 cm (dr = 0.4 cm), to the last Table 2 time of its depth.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-reuse=0 quick=0 cell=0.5 runs=1,2,3,4,6,7,8,9 tstop="" threads=1 out="" ver="$here/build/release/ver"
+reuse=0 quick=0 stall_dt=0 keep_going=0 cell=0.5 runs=1,2,3,4,6,7,8,9 tstop="" threads=1 out="" ver="$here/build/release/ver"
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=1 ;;
@@ -23,7 +28,9 @@ while [ $# -gt 0 ]; do
     --out) out=$2; shift ;;
     --ver) ver=$2; shift ;;
     --reuse) reuse=1 ;;
-    -h|--help) sed -n 2,13p "$0"; exit 0 ;;
+    --stall-dt) stall_dt=$2; shift ;;
+    --keep-going) keep_going=1 ;;
+    -h|--help) sed -n 2,18p "$0"; exit 0 ;;
     *) echo "buried-charge.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -41,6 +48,29 @@ fi
 mkdir -p "$out/decks"
 "$py" "$here/tools/buried_charge_decks.py" "${gen[@]}" --out "$out/decks" \
   --vpdata "$here/data/VP_data" > "$out/decks.txt"
+# one run: ver run with the stall watchdog (the progress lines' dt, line-buffered by stdbuf)
+run_one() {
+  local deck=$1 run_dir=$2 log=$3 pid rc=0 dt
+  rm -f "$run_dir.stalled"
+  stdbuf -oL "$ver" run "$deck" --out "$run_dir" --force --threads "$threads" > "$log" 2>&1 &
+  pid=$!
+  if [ "$stall_dt" != 0 ]; then
+    while kill -0 "$pid" 2> /dev/null; do
+      sleep 5
+      dt=$(awk '$1 == "cycle" && $7 == "dt" { d = $9 } END { print d }' "$log")
+      if [ -n "$dt" ] && awk -v d="$dt" -v s="$stall_dt" 'BEGIN { exit !(d + 0 < s + 0) }'; then
+        echo "dt = $dt s < $stall_dt s" > "$run_dir.stalled"
+        kill -INT "$pid" 2> /dev/null || true
+        break
+      fi
+    done
+  fi
+  wait "$pid" || rc=$?
+  return "$rc"
+}
+runs_csv="$out/runs.csv"
+echo "run,status,t_us,cells,cycles,wall_s,cpu_s,cell_updates_per_wall_s,cell_updates_per_cpu_s,energy_error,mass_change,steps_cut,dt_min_s" > "$runs_csv"
+failures=0
 table="$out/ejecta_table.csv"
 echo "run,t_us,height_cm,base_width_cm,width_third_cm,width_two_thirds_cm,mass_height_cm,mass_base_width_cm,mass_width_third_cm,mass_width_two_thirds_cm,wall_s,cycles" > "$table"
 while read -r deck; do
@@ -49,12 +79,35 @@ while read -r deck; do
   if [ "$reuse" = 1 ] && grep -q '"status": "completed"' "$run_dir/summary.json" 2>/dev/null; then
     echo "$name: reusing $run_dir"
   else
-    "$ver" run "$deck" --out "$run_dir" --force --threads "$threads" > "$out/$name.log" 2>&1 || {
-      echo "buried-charge.sh: ver run $deck failed (log: $out/$name.log)" >&2
-      tail -5 "$out/$name.log" >&2
-      exit 1
-    }
+    rc=0
+    TIMEFORMAT='%R %U %S'
+    { time run_one "$deck" "$run_dir" "$out/$name.log" 2> /dev/null; } 2> "$out/$name.time" || rc=$?
+    if [ "$rc" != 0 ]; then
+      echo "buried-charge.sh: ver run $deck failed or stalled (log: $out/$name.log)" >&2
+      cat "$run_dir.stalled" 2> /dev/null >&2 || true
+      tail -3 "$out/$name.log" >&2
+      failures=$((failures + 1))
+      [ "$keep_going" = 1 ] && [ -f "$run_dir/timing.json" ] || exit 1
+    fi
   fi
+  "$py" - "$run_dir" "$out/$name.time" "$name" >> "$runs_csv" <<'PY'
+import json, os, sys
+d, timef, name = sys.argv[1:4]
+s = json.load(open(os.path.join(d, "summary.json")))
+w = json.load(open(os.path.join(d, "timing.json")))
+status = s["status"].split(":")[0]
+if os.path.exists(d + ".stalled"):
+    status = "stalled (" + open(d + ".stalled").read().strip() + ")"
+cpu = ""
+if os.path.exists(timef):
+    f = open(timef).read().split()
+    cpu = f"{float(f[1]) + float(f[2]):.1f}" if len(f) >= 3 else ""
+upd = w["cells"] * w["cycles"]
+rate_cpu = f"{upd / float(cpu):.3g}" if cpu else ""
+print(f"{name},{status},{1e6 * s['t']:.2f},{w['cells']},{w['cycles']},{w['wall_seconds']:.1f},{cpu},"
+      f"{w['cell_updates_per_second']:.3g},{rate_cpu},{s['energy']['relative_error']:.2g},"
+      f"{s['mass']['relative_change']:.2g},{s['retries']},{s['dt_min']:.2g}")
+PY
   wall=$("$py" -c "import json,sys; print('%.1f' % json.load(open(sys.argv[1]))['wall_seconds'])" "$run_dir/timing.json")
   "$ver" ejecta "$run_dir" > "$out/$name.ejecta.log"
   cycles=$("$py" -c "import json,sys; print(json.load(open(sys.argv[1])).get('cycles', ''))" "$run_dir/summary.json")
@@ -107,5 +160,6 @@ for row in rows:
               f"{row['mass_width_third_cm']}, {row['mass_width_two_thirds_cm']}, "
               f"{row['mass_height_cm']} |")
 PY
-echo "buried-charge.sh: $(($(wc -l < "$table") - 1)) rows in $table; Table 2 side by side in $out/table2_compare.md"
+echo "buried-charge.sh: $(($(wc -l < "$table") - 1)) rows in $table; Table 2 side by side in $out/table2_compare.md; per run: $runs_csv"
+[ "$failures" = 0 ] || { echo "buried-charge.sh: $failures run(s) failed or stalled (--keep-going)" >&2; exit 1; }
 [ "$(wc -l < "$table")" -gt 1 ] || { echo "buried-charge.sh: no output times extracted" >&2; exit 1; }
