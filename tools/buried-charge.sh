@@ -6,18 +6,20 @@
 #
 #   tools/buried-charge.sh [--quick] [--cell DZ] [--runs 1,2,3,4,6,7,8,9] [--tstop S]
 #                          [--threads N] [--out DIR] [--ver PATH] [--reuse]
-#                          [--stall-dt S] [--keep-going]
+#                          [--stall-dt S] [--max-wall S] [--keep-going] [--decks DIR]
 #
 # --reuse: a run folder whose summary.json says completed is extracted, not run again.
 # --stall-dt S: a run whose progress line shows dt < S s is interrupted (SIGINT: a restart dump)
-# and counted as stalled; --keep-going: a run that fails or stalls does not stop the set (the
+# and counted as stalled, so is a run past --max-wall S seconds of wall time; --keep-going: a run that fails or stalls does not stop the set (the
 # edits it wrote are extracted). Per run, OUT/runs.csv: status, time reached, cycles, wall and
 # CPU seconds, cell updates per second, energy balance, mass change, steps cut, smallest step.
+# --decks DIR: run the decks DIR/*.in as they are (variants written by hand or by another tool)
+# instead of writing them with tools/buried_charge_decks.py.
 # --quick: the CI check (one small deck, 1 cm cells, 30 us: seconds); the defaults: every run
 # on dz = 0.5 cm (dr = 0.4 cm), to the last Table 2 time of its depth.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-reuse=0 quick=0 stall_dt=0 keep_going=0 cell=0.5 runs=1,2,3,4,6,7,8,9 tstop="" threads=1 out="" ver="$here/build/release/ver"
+reuse=0 quick=0 stall_dt=0 max_wall=0 keep_going=0 decks="" cell=0.5 runs=1,2,3,4,6,7,8,9 tstop="" threads=1 out="" ver="$here/build/release/ver"
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=1 ;;
@@ -29,8 +31,10 @@ while [ $# -gt 0 ]; do
     --ver) ver=$2; shift ;;
     --reuse) reuse=1 ;;
     --stall-dt) stall_dt=$2; shift ;;
+    --max-wall) max_wall=$2; shift ;;
     --keep-going) keep_going=1 ;;
-    -h|--help) sed -n 2,18p "$0"; exit 0 ;;
+    --decks) decks=$2; shift ;;
+    -h|--help) sed -n 2,20p "$0"; exit 0 ;;
     *) echo "buried-charge.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -46,23 +50,32 @@ else
   [ -n "$tstop" ] && gen+=(--tstop "$tstop")
 fi
 mkdir -p "$out/decks"
-"$py" "$here/tools/buried_charge_decks.py" "${gen[@]}" --out "$out/decks" \
-  --vpdata "$here/data/VP_data" > "$out/decks.txt"
+if [ -n "$decks" ]; then
+  ls "$decks"/*.in > "$out/decks.txt"
+else
+  "$py" "$here/tools/buried_charge_decks.py" "${gen[@]}" --out "$out/decks" \
+    --vpdata "$here/data/VP_data" > "$out/decks.txt"
+fi
 # one run: ver run with the stall watchdog (the progress lines' dt, line-buffered by stdbuf)
 run_one() {
-  local deck=$1 run_dir=$2 log=$3 pid rc=0 dt
+  local deck=$1 run_dir=$2 log=$3 pid rc=0 dt start=$SECONDS
   rm -f "$run_dir.stalled"
   stdbuf -oL "$ver" run "$deck" --out "$run_dir" --force --threads "$threads" > "$log" 2>&1 &
   pid=$!
-  if [ "$stall_dt" != 0 ]; then
+  if [ "$stall_dt" != 0 ] || [ "$max_wall" != 0 ]; then
     while kill -0 "$pid" 2> /dev/null; do
       sleep 5
       dt=$(awk '$1 == "cycle" && $7 == "dt" { d = $9 } END { print d }' "$log")
-      if [ -n "$dt" ] && awk -v d="$dt" -v s="$stall_dt" 'BEGIN { exit !(d + 0 < s + 0) }'; then
+      if [ "$stall_dt" != 0 ] && [ -n "$dt" ] &&
+        awk -v d="$dt" -v s="$stall_dt" 'BEGIN { exit !(d + 0 < s + 0) }'; then
         echo "dt = $dt s < $stall_dt s" > "$run_dir.stalled"
-        kill -INT "$pid" 2> /dev/null || true
-        break
+      elif [ "$max_wall" != 0 ] && [ $((SECONDS - start)) -gt "$max_wall" ]; then
+        echo "wall time over $max_wall s" > "$run_dir.stalled"
+      else
+        continue
       fi
+      kill -INT "$pid" 2> /dev/null || true
+      break
     done
   fi
   wait "$pid" || rc=$?
