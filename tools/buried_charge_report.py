@@ -7,6 +7,7 @@ tools/buried-charge.sh (their runs.csv and every run's ejecta.csv).
     /usr/bin/python3 tools/buried_charge_report.py converge RUN_DIR_COARSE RUN_DIR_MID RUN_DIR_FINE
         --cells 1,0.5,0.3333
     /usr/bin/python3 tools/buried_charge_report.py csv OUT [OUT ...] > table.csv
+    /usr/bin/python3 tools/buried_charge_report.py silhouette RUN_DIR [--level 0.05]
 
 `runs`: one markdown row per run of runs.csv. `table2`: the report's Table 2 (Bergeron, Walker
 and Coffey 1998) side by side with each run's numbers at the shot's time, both contours (the
@@ -15,7 +16,12 @@ sand's 0.5 volume-fraction outer contour and the 90 % mass-bearing one), relativ
 meshes at every common output time, the observed order p from (f1 - f2) / (f2 - f3) =
 (h1^p - h2^p) / (h2^p - h3^p) (bisection in [0.05, 8]; `-` when the differences change sign,
 i.e. no monotone convergence) and the spread (max - min) / mean. `csv`: every run's every
-output time, both contours, one table.
+output time, both contours, one table. `silhouette`: the four numbers of the sand's volume
+fraction contour at --level (the rules of `ver ejecta`'s outer contour, driver_stub/cli/
+cmd_ejecta_shape.cpp, repeated here: the highest crossing per column scanning down, linear
+between cell centres, the base at half a cell above the surface), a low level standing for
+what an X-ray shadow sees where the dome has broken into fragments whose cells hold less than
+half sand; it checks itself first: at level 0.5 it must give ejecta.csv's outer numbers.
 """
 import argparse
 import csv
@@ -166,11 +172,81 @@ def cmd_csv(outs):
                        + [r["mass_level_g_cm3"], r["ejected_mass_g"]] + [r[k] for k in MASS])
 
 
+def top_crossing(vf, zc, z_top, level, i):
+    nz = vf.shape[0]
+    for j in range(nz - 1, -1, -1):
+        f = vf[j, i]
+        if not f >= level:
+            continue
+        if j == nz - 1:
+            return z_top
+        above = vf[j + 1, i]
+        return zc[j] + (f - level) / (f - above) * (zc[j + 1] - zc[j])
+    return None
+
+
+def radius_at(h, rc, r_edge, y):
+    for i in range(len(h) - 1, -1, -1):
+        if h[i] is None or not h[i] >= y:
+            continue
+        if i == len(h) - 1:
+            return r_edge
+        if h[i + 1] is None:
+            return rc[i]
+        return rc[i] + (h[i] - y) / (h[i] - h[i + 1]) * (rc[i + 1] - rc[i])
+    return 0.0
+
+
+def shape(vf, r, z, level, surface):
+    """(height, base, 1/3, 2/3 width) of the vf contour at level, or None (cf. shape_of)."""
+    rc, zc = 0.5 * (r[:-1] + r[1:]), 0.5 * (z[:-1] + z[1:])
+    h = []
+    for i in range(vf.shape[1]):
+        zz = top_crossing(vf, zc, z[-1], level, i)
+        h.append(None if zz is None else zz - surface)
+    base = 0.5 * min(z[1:] - z[:-1])
+    if h[0] is None or not h[0] > base:
+        return None
+    return (h[0], 2 * radius_at(h, rc, r[-1], base), 2 * radius_at(h, rc, r[-1], h[0] / 3),
+            2 * radius_at(h, rc, r[-1], 2 * h[0] / 3))
+
+
+def cmd_silhouette(run_dir, level):
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(
+        "plot_run2d", os.path.join(os.path.dirname(os.path.abspath(__file__)), "plot_run2d.py"))
+    plot = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(plot)
+    with open(os.path.join(run_dir, "ejecta.csv")) as f:
+        head = f.readline()
+    surface = float(head.split("surface z = ")[1].split()[0])
+    material = head.split("material ")[1].split(",")[0]
+    rows = {round(float(r["t_us"]), 1): r for r in read_ejecta(run_dir)}
+    w = csv.writer(sys.stdout, lineterminator="\n")
+    w.writerow(["t_us", "level", "height_cm", "base_width_cm", "width_third_cm",
+                "width_two_thirds_cm"])
+    for e in plot.read_vtk_edits(run_dir, "run"):
+        t = round(1e6 * e.t, 1)
+        if t not in rows:
+            continue
+        vf = e.fields["vf_" + material]
+        r, z = e.R[0, :], e.Z[:, 0]
+        check = shape(vf, r, z, 0.5, surface)
+        ref = [num(rows[t][k]) for k in ("height_cm",) + OUTER[:3]]
+        if (check is None) != (ref[0] is None) or (
+                check is not None and max(abs(a - b) for a, b in zip(check, ref)) > 1e-3):
+            sys.exit(f"buried_charge_report.py silhouette: {run_dir} t = {t} us: level 0.5 gives"
+                     f" {check}, ejecta.csv {ref}: the rules differ")
+        s_ = shape(vf, r, z, level, surface)
+        w.writerow([t, level] + (["nan"] * 4 if s_ is None else [f"{v:.4g}" for v in s_]))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("what", choices=["runs", "table2", "converge", "csv"])
+    ap.add_argument("what", choices=["runs", "table2", "converge", "csv", "silhouette"])
     ap.add_argument("folders", nargs="+")
     ap.add_argument("--cells", default="1,0.5,0.3333333333", help="converge: dz of the meshes")
+    ap.add_argument("--level", type=float, default=0.05, help="silhouette: the vf level")
     a = ap.parse_args()
     for f in a.folders:
         if not os.path.isdir(f):
@@ -183,6 +259,9 @@ def main():
         if len(a.folders) != len(a.cells.split(",")):
             sys.exit("buried_charge_report.py converge: one RUN_DIR per --cells entry")
         cmd_converge(a.folders, a.cells)
+    elif a.what == "silhouette":
+        for f in a.folders:
+            cmd_silhouette(f, a.level)
     else:
         cmd_csv(a.folders)
 
