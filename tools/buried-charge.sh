@@ -14,12 +14,13 @@
 # edits it wrote are extracted). Per run, OUT/runs.csv: status, time reached, cycles, wall and
 # CPU seconds, cell updates per second, energy balance, mass change, steps cut, smallest step.
 # --decks DIR: run the decks DIR/*.in as they are (variants written by hand or by another tool)
-# instead of writing them with tools/buried_charge_decks.py.
+# instead of writing them with tools/buried_charge_decks.py. --no-png: no snapshots (they cost
+# about as much CPU as a 1 cm run; tools/plot_ejecta.py draws the observation window).
 # --quick: the CI check (one small deck, 1 cm cells, 30 us: seconds); the defaults: every run
 # on dz = 0.5 cm (dr = 0.4 cm), to the last Table 2 time of its depth.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-reuse=0 quick=0 stall_dt=0 max_wall=0 keep_going=0 decks="" cell=0.5 runs=1,2,3,4,6,7,8,9 tstop="" threads=1 out="" ver="$here/build/release/ver"
+reuse=0 quick=0 stall_dt=0 max_wall=0 keep_going=0 decks="" png=1 cell=0.5 runs=1,2,3,4,6,7,8,9 tstop="" threads=1 out="" ver="$here/build/release/ver"
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=1 ;;
@@ -34,7 +35,8 @@ while [ $# -gt 0 ]; do
     --max-wall) max_wall=$2; shift ;;
     --keep-going) keep_going=1 ;;
     --decks) decks=$2; shift ;;
-    -h|--help) sed -n 2,20p "$0"; exit 0 ;;
+    --no-png) png=0 ;;
+    -h|--help) sed -n 2,22p "$0"; exit 0 ;;
     *) echo "buried-charge.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -129,7 +131,7 @@ PY
     'NR > 2 && $1 > 0 { print run "," $1 "," $2 "," $3 "," $4 "," $5 "," $9 "," $10 "," $11 "," $12 "," wall "," cycles }' \
     "$run_dir/ejecta.csv" >> "$table"
   # the report's Fig 11-13 style snapshots (materials and density at every output time)
-  if [ "$quick" = 0 ]; then
+  if [ "$quick" = 0 ] && [ "$png" = 1 ]; then
     "$py" "$here/tools/plot_run2d.py" "$run_dir" --stem run --out-dir "$out/png/$name" \
       > /dev/null 2>&1 || echo "buried-charge.sh: no snapshots for $name (tools/plot_run2d.py)" >&2
   fi
