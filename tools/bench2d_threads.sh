@@ -57,8 +57,8 @@ for threads in (1, 2):
     cycle[threads] = sum(v["wall_seconds"] for v in t["parts"].values())
     print(f"{threads} thread(s): {t['cells']} cells, {t['cycles']} cycles, "
           f"{t['wall_seconds']:.2f} s wall, {cycle[threads]:.2f} s in the cycle ({parts})")
-print(f"ratio 1 / 2 threads: {t1 / t2:.2f} of the run's wall time (its VTK and CSV output is "
-      f"serial), {cycle[1] / cycle[2]:.2f} of the cycle's (goal: at least 1.7)")
+print(f"ratio 1 / 2 threads: {t1 / t2:.2f} of the run's wall time (set-up and output included), "
+      f"{cycle[1] / cycle[2]:.2f} of the cycle's (goal: at least 1.7)")
 s1 = json.load(open(os.path.join(out, "t1", "summary.json")))
 last = s1["vtk"][-1]["file"]
 same = open(os.path.join(out, "t1", last), "rb").read() == open(os.path.join(out, "t2", last), "rb").read()
