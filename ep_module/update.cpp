@@ -267,21 +267,24 @@ bool predict_strain(Frame& f, const CellInput& in, const CeIsv& isv, Deviator5& 
   return true;
 }
 
-CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, const CellInput& in,
-                       CeIsv& isv) {
+namespace {
+
+/// The strain prediction of a cell (step 0): the frame's strain at n+1 and the elastic trial.
+struct Predicted {
+  Deviator5 a_trial{};
+  int iterations = 0;
+  bool converged = true;
+};
+
+/// Steps 1-4 of the update in the frame `f` (rho_{n+1}, its entropy f.S, the strain predicted
+/// at n+1): `isv` holds the state at n and is not changed; the extra variables at n+1 go into
+/// `next`.
+CellResult update_in_frame(const Frame& f, const Predicted& pred, const CellInput& in,
+                           const CeIsv& isv, CeIsv& next) {
+  const UpdateConstants& k = f.k;
+  const ModelLevels& levels = f.levels;
+  const Deviator5& a_trial = pred.a_trial;
   CellResult out;
-  if (!valid(in, isv)) {
-    out.status = UpdateStatus::kBadInput;
-    return out;
-  }
-  Frame f = kinetics_frame(k, levels, in, isv);
-  Deviator5 a_trial;
-  int predictor_iterations = 0;
-  if (!predict_strain(f, in, isv, a_trial, predictor_iterations)) {
-    out.status = UpdateStatus::kNoConvergence;
-    out.strength_iterations = predictor_iterations;
-    return out;
-  }
 
   // 1-2. theta and chi at n+1 (VEREXD). The full model (kinetic compaction and kinetic heat
   // exchange) by one Newton system in (theta, r); the other levels, and the full model when that
@@ -338,7 +341,7 @@ CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, cons
   if (levels.strength) {
     const double G2 = m.G2;
     const Returned r = returned_strain(k, levels, in, G2, a_trial);
-    out.strength_iterations = predictor_iterations + r.iterations;
+    out.strength_iterations = r.iterations;
     if (!r.converged) {
       out.status = UpdateStatus::kNoConvergence;
       return out;
@@ -369,13 +372,137 @@ CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, cons
   out.dS_strength = dS_strength;
   out.entropy_production = out.dS_compaction + out.dS_heat + out.dS_strength;
 
-  isv.theta = theta;
-  isv.chi = chi;
+  next = isv;
+  next.theta = theta;
+  next.chi = chi;
   for (int i = 0; i < 5; ++i) {
-    isv.lambda[i] = -a[i];
-    isv.e[i] = (1.0 - theta) * a[i];
+    next.lambda[i] = -a[i];
+    next.e[i] = (1.0 - theta) * a[i];
   }
   return out;
+}
+
+/// Mixture energy e(rho, S) and its derivatives with the extra variables of `isv` (eq. 7).
+eos::Potential potential(const UpdateConstants& k, double rho, double S, const CeIsv& isv) {
+  return eos::mixture_potential(k.eos, rho, S, {isv.e, isv.c, isv.theta, isv.chi, isv.lambda});
+}
+
+/// The mixture deviator (1 - theta) s2 of the state `isv` at its density rho_old (eq. 7, 13).
+Sym6 mixture_deviator(const UpdateConstants& k, const CeIsv& isv) {
+  const double rho2 = isv.rho_old * (1.0 - isv.c) / (1.0 - isv.theta);
+  const double to_stress = 2.0 * eos::solid_shear_modulus(k.eos.solid, rho2) * isv.rho_old;
+  Deviator5 s{};
+  for (int i = 0; i < 5; ++i)
+    s[i] = (1.0 - isv.theta) * to_stress * (isv.e[i] - isv.theta * isv.lambda[i]);
+  return full(s);
+}
+
+}  // namespace
+
+CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, const CellInput& in,
+                       CeIsv& isv) {
+  CellResult out;
+  if (!valid(in, isv)) {
+    out.status = UpdateStatus::kBadInput;
+    return out;
+  }
+  Frame f = kinetics_frame(k, levels, in, isv);
+  Predicted pred;
+  pred.converged = predict_strain(f, in, isv, pred.a_trial, pred.iterations);
+  if (!pred.converged) {
+    out.status = UpdateStatus::kNoConvergence;
+    out.strength_iterations = pred.iterations;
+    return out;
+  }
+  // The frame's entropy (docs/update.md, "the entropy of the frame"): the kinetics see the
+  // state at the step's end as far as the update knows the step's work. The host changes the
+  // energy by the work done; the update knows it but for the viscosity: e_work(S) = e_n -
+  // (p_n + p(S))/2 dV + dt (s_n + s(S)) : D / (2 rho_{n+1/2}), the host's centred work (docs/
+  // host.md section 4) with p(S), s(S) of the state at n+1. The kinetics are solved at the S
+  // where that state holds this energy: g(S) = e(rho_{n+1}, S, theta(S), chi(S), a) - e_work(S)
+  // = 0, backward Euler for the entropy as for theta and chi. At S_n (the former frame) they
+  // lag one step behind their own dissipation (compaction, exchange, plastic work), which
+  // reached S only through the host's energy and its EOS call at the end of the step. g by
+  // Brent from a bracket found along the Newton step -g/T (T = de/dS at frozen theta, chi;
+  // widened by doubling), to |g| <= sqrt(tolerance) |g(S_n)| or a bracket below tolerance
+  // (|S_n| + |g(S_n)| / T); each evaluation is a full solve of steps 1-4. Where that fails (an
+  // EOS range or a cap at a trial S) the frame at S_n is used and counted (`frame_fallbacks`).
+  const double S_n = isv.S_old;
+  const eos::Potential at_n_state = potential(k, isv.rho_old, S_n, isv);
+  const double e_n = at_n_state.e, p_n = isv.rho_old * isv.rho_old * at_n_state.e_r;
+  const double dV = 1.0 / in.rho_new - 1.0 / isv.rho_old;
+  const double rho_half = 0.5 * (isv.rho_old + in.rho_new);
+  const Sym6 s_n = mixture_deviator(k, isv);
+  auto contract_D = [&](const Sym6& s) {
+    return s[0] * in.D[0] + s[1] * in.D[1] + s[2] * in.D[2] +
+           2.0 * (s[3] * in.D[3] + s[4] * in.D[4] + s[5] * in.D[5]);
+  };
+  const double work_n = contract_D(s_n);
+  int passes = 0;
+  CeIsv next = isv, next_n = isv;
+  CellResult last, at_n;
+  double last_S = S_n, T_last = 0.0;
+  bool failed = false;
+  auto solve_at = [&](double S) {
+    ++passes;
+    f.S = S;
+    last = update_in_frame(f, pred, in, isv, next);
+    last_S = S;
+    out.compaction_iterations += last.compaction_iterations;
+    out.heat_iterations += last.heat_iterations;
+    out.strength_iterations += last.strength_iterations;
+    out.fallbacks += last.fallbacks;
+    if (last.status != UpdateStatus::kOk) failed = true;
+    if (failed) return 0.0;
+    const eos::Potential e = potential(k, in.rho_new, S, next);
+    T_last = e.e_S;
+    const double p = in.rho_new * in.rho_new * e.e_r;
+    const double e_work =
+        e_n - 0.5 * (p_n + p) * dV + 0.5 * in.dt * (work_n + contract_D(last.s)) / rho_half;
+    const double g = e.e - e_work;
+    if (!std::isfinite(g)) failed = true;
+    return g;
+  };
+  auto finish = [&](const CellResult& r, const CeIsv& state, double S, int frame_fallback) {
+    const CellResult counts = out;
+    out = r;
+    out.compaction_iterations = counts.compaction_iterations;
+    out.heat_iterations = counts.heat_iterations;
+    out.strength_iterations = counts.strength_iterations + pred.iterations;
+    out.fallbacks = counts.fallbacks;
+    out.entropy_iterations = passes;
+    out.frame_fallbacks = frame_fallback;
+    out.S_frame = S;
+    if (out.status == UpdateStatus::kOk) isv = state;
+    return out;
+  };
+  const double g_n = solve_at(S_n);
+  if (failed) return finish(last, next, S_n, 0);
+  at_n = last;
+  next_n = next;
+  auto former = [&]() { return finish(at_n, next_n, S_n, 1); };
+  const double T_n = T_last;
+  if (!(T_n > 0.0)) return former();
+  const double x_tol = levels.solver.tolerance * (std::abs(S_n) + std::abs(g_n) / T_n);
+  const double f_tol = std::sqrt(levels.solver.tolerance) * std::abs(g_n);
+  if (!levels.frame_entropy || !(std::abs(g_n) > T_n * x_tol)) return finish(at_n, next_n, S_n, 0);
+  // first trial: S_n + the production at S_n, where the relaxation released energy (g < 0; e is
+  // convex in S, steeply so through the gas's share, so the Newton step overshoots the root by
+  // orders of magnitude), else the Newton step; then doubling
+  const double dS_n = at_n.entropy_production;
+  double step = g_n < 0.0 && dS_n > 0.0 ? std::min(dS_n, -g_n / T_n) : -g_n / T_n;
+  double S_b = S_n + step, g_b = solve_at(S_b);
+  for (int i = 0; i < kMaxBracketSteps && !failed && (g_b > 0.0) == (g_n > 0.0); ++i)
+    g_b = solve_at(S_b = S_n + (step *= 2.0));
+  if (failed || (g_b > 0.0) == (g_n > 0.0)) return former();
+  const RootResult root =
+      brent(solve_at, S_n, S_b, g_n, g_b, x_tol, f_tol, levels.solver.max_iterations);
+  if (failed || !root.converged) return former();
+  if (last_S != root.x) {
+    solve_at(root.x);
+    if (failed) return former();
+  }
+  return finish(last, next, root.x, 0);
 }
 
 }  // namespace ver

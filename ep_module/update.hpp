@@ -48,7 +48,10 @@ struct CellResult {
   int compaction_iterations = 0;    // full model: the coupled Newton's steps (plus the fallback's)
   int heat_iterations = 0;          // Newton steps in ln(T1/T2) (the coupled solve's r solves too)
   int strength_iterations = 0;
-  int fallbacks = 0;  // 1 when the coupled Newton did not converge and the nested solve ran
+  int fallbacks = 0;  // the solves in which the coupled Newton did not converge (the nested ran)
+  int entropy_iterations = 0;  // the solves of steps 1-4, one per trial entropy of the frame
+  int frame_fallbacks = 0;     // 1 when the frame's entropy solve failed and S_n was used
+  double S_frame = 0.0;        // the frame's entropy, (km/s)^2/K (S_n + what the step produced)
 };
 
 /// Constants of the update derived once per material.

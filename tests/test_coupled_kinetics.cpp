@@ -99,10 +99,11 @@ TEST(CoupledKinetics, JacobianMatchesCentralDifferences) {
 
 /// |F1| / min(theta, 1 - theta) and |F2| / max(1, |r|) of the kinetic residual at the
 /// update's (theta, chi) at n+1: r from chi by the residual's own linear map chi(r).
-double residual_at(const Material& m, const Cell& c, double theta, double chi) {
+double residual_at(const Material& m, const Cell& c, double theta, double chi, double S) {
   const UpdateConstants k = update_constants(m);
   const ModelLevels levels;
   Frame f = kinetics_frame(k, levels, c.in, c.isv);
+  f.S = S;  // the frame's entropy (docs/update.md)
   eos::Deviator5 a_trial;
   int iterations = 0;
   if (!predict_strain(f, c.in, c.isv, a_trial, iterations)) return INFINITY;
@@ -122,6 +123,7 @@ TEST(CoupledKinetics, SameRootAsTheNestedSolve) {
   const UpdateConstants k = update_constants(m);
   ModelLevels coupled, nested;
   nested.coupled = false;
+  coupled.frame_entropy = nested.frame_entropy = false;  // both kinetic solves in one frame
   int fallbacks = 0, moved = 0, other_root = 0;
   for (const Cell& c : shocked_cells(m, 4000, 11)) {
     CeIsv a = c.isv, b = c.isv;
@@ -139,14 +141,15 @@ TEST(CoupledKinetics, SameRootAsTheNestedSolve) {
       EXPECT_LT(std::abs(a.theta - c.isv.theta), std::abs(b.theta - c.isv.theta));
       EXPECT_GT(c.in.dt, 1e-4) << "theta_n " << c.isv.theta;
       // and both are roots of the backward-Euler equations, not a solver's stray stop
-      EXPECT_LT(residual_at(m, c, a.theta, a.chi), 1e-9) << "coupled, theta " << a.theta;
-      EXPECT_LT(residual_at(m, c, b.theta, b.chi), 1e-9) << "nested, theta " << b.theta;
+      EXPECT_LT(residual_at(m, c, a.theta, a.chi, ra.S_frame), 1e-9)
+          << "coupled, theta " << a.theta;
+      EXPECT_LT(residual_at(m, c, b.theta, b.chi, rb.S_frame), 1e-9) << "nested, theta " << b.theta;
       ++other_root;
       continue;
     }
     // both within the solver tolerance (1e-13 min(theta, 1-theta)) of one root
     EXPECT_NEAR(a.theta, b.theta, 1e-12 * c.isv.theta);
-    EXPECT_LT(residual_at(m, c, a.theta, a.chi), 1e-9) << "theta " << a.theta;
+    EXPECT_LT(residual_at(m, c, a.theta, a.chi, ra.S_frame), 1e-9) << "theta " << a.theta;
     const double chi_scale = std::abs(c.isv.chi) + std::abs(c.isv.S_old);
     EXPECT_NEAR(a.chi, b.chi, 1e-11 * chi_scale);
     EXPECT_NEAR(ra.entropy_production, rb.entropy_production,
@@ -161,7 +164,8 @@ TEST(CoupledKinetics, SameRootAsTheNestedSolve) {
 TEST(CoupledKinetics, FewIterationsFromTheStateAtN) {
   const Material m = sand();
   const UpdateConstants k = update_constants(m);
-  const ModelLevels levels;
+  ModelLevels levels;
+  levels.frame_entropy = false;  // one kinetic solve per update, in the frame at S_n
   int total = 0, worst = 0, n = 0;
   for (Cell c : shocked_cells(m, 2000, 5)) {
     c.in.dt = 1e-4;  // a host's shocked-cell step, 1 ns
