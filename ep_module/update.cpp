@@ -423,8 +423,8 @@ CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, cons
   // = 0, backward Euler for the entropy as for theta and chi. At S_n (the former frame) they
   // lag one step behind their own dissipation (compaction, exchange, plastic work), which
   // reached S only through the host's energy and its EOS call at the end of the step. g by
-  // Brent from a bracket found along the Newton step -g/T (T = de/dS at frozen theta, chi;
-  // widened by doubling), to |g| <= sqrt(tolerance) |g(S_n)| or a bracket below tolerance
+  // Brent from a bracket [S_n, S_n + step], the step widened by doubling (below), to
+  // |g| <= sqrt(tolerance) |g(S_n)| or a bracket below tolerance
   // (|S_n| + |g(S_n)| / T); each evaluation is a full solve of steps 1-4. Where that fails (an
   // EOS range or a cap at a trial S) the frame at S_n is used and counted (`frame_fallbacks`).
   const double S_n = isv.S_old;
@@ -480,21 +480,22 @@ CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, cons
   if (failed) return finish(last, next, S_n, 0);
   at_n = last;
   next_n = next;
+  if (!levels.frame_entropy) return finish(at_n, next_n, S_n, 0);
   auto former = [&]() { return finish(at_n, next_n, S_n, 1); };
   const double T_n = T_last;
   if (!(T_n > 0.0)) return former();
   const double x_tol = levels.solver.tolerance * (std::abs(S_n) + std::abs(g_n) / T_n);
   const double f_tol = std::sqrt(levels.solver.tolerance) * std::abs(g_n);
-  if (!levels.frame_entropy || !(std::abs(g_n) > T_n * x_tol)) return finish(at_n, next_n, S_n, 0);
+  if (!(std::abs(g_n) > T_n * x_tol)) return finish(at_n, next_n, S_n, 0);
   // first trial: S_n + the production at S_n, where the relaxation released energy (g < 0; e is
   // convex in S, steeply so through the gas's share, so the Newton step overshoots the root by
   // orders of magnitude), else the Newton step; then doubling
   const double dS_n = at_n.entropy_production;
   double step = g_n < 0.0 && dS_n > 0.0 ? std::min(dS_n, -g_n / T_n) : -g_n / T_n;
   double S_b = S_n + step, g_b = solve_at(S_b);
-  for (int i = 0; i < kMaxBracketSteps && !failed && (g_b > 0.0) == (g_n > 0.0); ++i)
+  for (int i = 0; i < kMaxBracketSteps && !failed && g_b * g_n > 0.0; ++i)
     g_b = solve_at(S_b = S_n + (step *= 2.0));
-  if (failed || (g_b > 0.0) == (g_n > 0.0)) return former();
+  if (failed || g_b * g_n > 0.0) return former();
   const RootResult root =
       brent(solve_at, S_n, S_b, g_n, g_b, x_tol, f_tol, levels.solver.max_iterations);
   if (failed || !root.converged) return former();
