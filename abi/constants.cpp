@@ -25,7 +25,8 @@ static_assert(VER_UI_STRENGTH - 1 == kKeyCount + static_cast<int>(OptionKey::STR
               VER_UI_COMPACT - 1 == kKeyCount + static_cast<int>(OptionKey::COMPACT) &&
               VER_UI_YFIT - 1 == kKeyCount + static_cast<int>(OptionKey::YFIT) &&
               VER_UI_NTOL - 1 == kKeyCount + static_cast<int>(OptionKey::NTOL) &&
-              VER_UI_NMAXIT - 1 == kKeyCount + static_cast<int>(OptionKey::NMAXIT));
+              VER_UI_NMAXIT - 1 == kKeyCount + static_cast<int>(OptionKey::NMAXIT) &&
+              VER_UI_FRAME - 1 == kKeyCount + static_cast<int>(OptionKey::FRAME));
 
 bool fail(LayoutProblem& p, const char* array, int slot, double value, const char* what) {
   p = LayoutProblem{array, slot, value, what};
@@ -42,6 +43,7 @@ void options_to_ui(const MaterialOptions& o, double* ui) {
   ui[at(VER_UI_YFIT)] = o.fit == YieldFitForm::kSelfConsistent ? 1.0 : 0.0;
   ui[at(VER_UI_NTOL)] = l.solver.tolerance;
   ui[at(VER_UI_NMAXIT)] = static_cast<double>(l.solver.max_iterations);
+  ui[at(VER_UI_FRAME)] = l.frame_entropy ? 1.0 : 0.0;
 }
 
 std::vector<std::string> ui_to_options(const double* ui, MaterialOptions& options) {

@@ -113,6 +113,8 @@ std::optional<double> Material::parameter(std::string_view key) const {
         return l.solver.tolerance;
       case OptionKey::NMAXIT:
         return static_cast<double>(l.solver.max_iterations);
+      case OptionKey::FRAME:
+        return l.frame_entropy ? 1.0 : 0.0;
     }
   }
   return std::nullopt;

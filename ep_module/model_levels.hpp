@@ -24,9 +24,9 @@ struct ModelLevels {
   // Kinetic compaction with kinetic heat exchange: one Newton system in (theta, r) (the nested
   // solve as its fallback); false runs the nested solve alone (a reference for tests and bench).
   bool coupled = true;
-  // The kinetics at the frame's entropy, the step's end state (docs/update.md); false solves them
-  // at S_n, the former frame (a reference for tests of the kinetic solves and for bench).
-  bool frame_entropy = true;
+  // The kinetics at the frame's entropy, the step's end state (docs/update.md, VP_data FRAME = 1);
+  // false (FRAME = 0, the default) solves them at S_n, the former frame: 2.4-4.4x cheaper.
+  bool frame_entropy = false;
   eos::SolverOptions solver;  // tolerance and iteration cap of every iteration in the update
 };
 

@@ -66,6 +66,12 @@ std::optional<std::string> apply_option(OptionKey key, double value, MaterialOpt
         return invalid(key, value);
       l.solver.max_iterations = static_cast<int>(value);
       return std::nullopt;
+    case OptionKey::FRAME: {
+      const auto c = choice(value, 2);
+      if (!c) return invalid(key, value);
+      l.frame_entropy = *c == 1;
+      return std::nullopt;
+    }
   }
   return invalid(key, value);
 }

@@ -12,8 +12,8 @@
 
 namespace ver {
 
-enum class OptionKey : std::size_t { STRENGTH, HEATX, COMPACT, YFIT, NTOL, NMAXIT };
-inline constexpr std::size_t kOptionCount = 6;
+enum class OptionKey : std::size_t { STRENGTH, HEATX, COMPACT, YFIT, NTOL, NMAXIT, FRAME };
+inline constexpr std::size_t kOptionCount = 7;
 
 struct OptionInfo {
   OptionKey key;
@@ -34,6 +34,8 @@ inline constexpr std::array<OptionInfo, kOptionCount> kOptions{{
     {OptionKey::NMAXIT, "NMAXIT",
      "iteration cap of every Newton iteration, integer in [1, 1000], "
      "default 60"},
+    {OptionKey::FRAME, "FRAME",
+     "entropy of the kinetic solves: 0 at S_n (default), 1 at the step's end state (costlier)"},
 }};
 
 struct MaterialOptions {

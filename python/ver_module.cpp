@@ -358,7 +358,7 @@ PYBIND11_MODULE(_core, mod) {
            "derived constants.")
       .def_property_readonly("name", [](const PyMaterial& m) { return m.api.name(); })
       .def("params", &params,
-           "The row's 27 input values and its 6 options (STRENGTH ... NMAXIT, with their "
+           "The row's 27 input values and its 7 options (STRENGTH ... FRAME, with their "
            "defaults) by key, in model input units (cm, g, 10 us, K; docs/vp_data.md).");
   mod.def(
       "eos_energy",

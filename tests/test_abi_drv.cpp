@@ -9,8 +9,8 @@
 #include "abi/ver_abi.h"
 #include "ep_module/material.hpp"
 #include "ep_module/update.hpp"
-#include "isv/views.hpp"
 #include "isv/host_units.hpp"
+#include "isv/views.hpp"
 #include "tests/abi_fixture.hpp"
 
 namespace {
@@ -103,6 +103,45 @@ TEST_F(AbiDrv, EqualsUpdateCellBitForBit) {
     EXPECT_LT(s[0], 0.0);  // compressed along x: s11 < 0 (positive in tension)
     EXPECT_GT(b.usm[i], 0.0);
   }
+}
+
+// UI(FRAME) = 1 (VP_data FRAME = 1): VERDRV solves the kinetics at the frame's entropy, bit for
+// bit the C++ update with ModelLevels::frame_entropy, and not what the default FRAME = 0 gives.
+TEST_F(AbiDrv, FrameOneIsTheFrameEntropySolve) {
+  ASSERT_EQ(m_.ui[VER_UI_FRAME - 1], 0.0);  // the shipped SAND row: the default
+  HostMaterial m = m_;
+  m.ui[VER_UI_FRAME - 1] = 1.0;
+  int ierr = -1;
+  uinchk_(m.ui.data(), m.gc.data(), m.dc.data(), m.ec.data(), &ierr);
+  ASSERT_EQ(ierr, VER_OK);
+  DrvData frame = compression_block(m, 12, 15), at_n = compression_block(m_, 12, 15);
+  const DrvData in = frame;
+  ASSERT_EQ(call_verdrv(m, frame), VER_OK) << ver::test::MessageLog::get().joined();
+  ASSERT_EQ(call_verdrv(m_, at_n), VER_OK) << ver::test::MessageLog::get().joined();
+  const ver::UpdateConstants k = ver::update_constants(core_);
+  ver::ModelLevels levels;
+  levels.frame_entropy = true;
+  int differ = 0;
+  for (int i = 0; i < frame.n; ++i) {
+    ver::CellInput ci;
+    for (int j = 0; j < 6; ++j) ci.D[j] = in.d[6 * i + j] * host::kStrainRate.to_model;
+    ci.dt = in.dt * host::kTime.to_model;
+    ci.rho_new = in.rho[i];
+    ci.p_old = in.p[i] * host::kPressure.to_model;
+    ver::CeIsv isv = ver::isv::load_ce(in.sv.data() + in.nx * i);
+    const ver::CeIsv before = isv;
+    const ver::CellResult r = ver::update_cell(k, levels, ci, isv);
+    ASSERT_EQ(r.status, ver::UpdateStatus::kOk) << i;
+    EXPECT_EQ(r.frame_fallbacks, 0) << i;
+    EXPECT_GT(r.S_frame, before.S_old) << i;  // the step's dissipation raised the frame's entropy
+    for (int j = 0; j < 6; ++j) EXPECT_EQ(frame.sig[6 * i + j], r.s[j] * host::kPressure.to_host);
+    std::vector<double> expect(in.sv.begin() + in.nx * i, in.sv.begin() + in.nx * (i + 1));
+    ver::isv::store_ce(before, isv, expect.data());
+    for (int j = 0; j < frame.nx; ++j) EXPECT_EQ(frame.sv[frame.nx * i + j], expect[j]) << i;
+    const int tet = frame.nx * i + VER_CE_TET - 1;
+    if (frame.sv[tet] != at_n.sv[tet]) ++differ;
+  }
+  EXPECT_EQ(differ, frame.n);  // every cell's theta moved with the frame
 }
 
 TEST_F(AbiDrv, FrozenChiKeepsTheHostBits) {

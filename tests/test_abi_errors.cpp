@@ -137,6 +137,15 @@ TEST_F(AbiErrors, BadOptionalKeyInUi) {
   expect_message({"HEATX = 3 is not allowed"});
 }
 
+TEST_F(AbiErrors, BadFrameInUi) {
+  HostMaterial m = m_;
+  m.ui[VER_UI_FRAME - 1] = 2.0;
+  int ierr = -1;
+  uinchk_(m.ui.data(), m.gc.data(), m.dc.data(), m.ec.data(), &ierr);
+  EXPECT_EQ(ierr, VER_ERR_INPUT);
+  expect_message({"FRAME = 2 is not allowed", "0 at S_n"});
+}
+
 TEST_F(AbiErrors, DeckDisagreesWithVpData) {
   HostMaterial m;
   EXPECT_EQ(ver::test::load_deck(m, "SAND", 0.4, 0.0012, 2.65), VER_ERR_DECK_MISMATCH);

@@ -34,7 +34,7 @@ TEST_F(AbiInput, VerabiReportsTheCompiledSizes) {
   verabi_(&v, &nui, &ngc, &ndc, &nec, &nxce, &nxeos, &ierr);
   EXPECT_EQ(ierr, VER_OK);
   EXPECT_EQ(v, VER_ABI_VERSION);
-  EXPECT_EQ(nui, 33);
+  EXPECT_EQ(nui, 34);  // 27 keys + 7 optional keys (FRAME, slot 34, since issue 14)
   EXPECT_EQ(ngc, VER_NGC);
   EXPECT_EQ(ndc, VER_NDC);
   EXPECT_EQ(nec, VER_NEC);
@@ -55,6 +55,7 @@ TEST_F(AbiInput, UinepCopiesTheRowAsReadWithOptionDefaults) {
   EXPECT_EQ(m_.ui[VER_UI_YFIT - 1], 0.0);
   EXPECT_EQ(m_.ui[VER_UI_NTOL - 1], 1e-13);
   EXPECT_EQ(m_.ui[VER_UI_NMAXIT - 1], 60.0);
+  EXPECT_EQ(m_.ui[VER_UI_FRAME - 1], 0.0);  // the kinetics at S_n
 }
 
 TEST_F(AbiInput, UinepNameIsCaseInsensitiveAndBlankPadded) {

@@ -234,7 +234,7 @@ TEST(AbiDocs, TheArrayTablesOfAbiMdAreTheGeneratedHeaders) {
       if (name.rfind(prefix, 0) == 0) {
         EXPECT_EQ(seen.count(name), 1u) << name << " undocumented";
       }
-  EXPECT_EQ(seen.size(), 33u + 7u + 21u + 6u);
+  EXPECT_EQ(seen.size(), 34u + 7u + 21u + 6u);
 }
 
 TEST(AbiDocs, TheCeTableOfAbiMdIsTheVariableTable) {

@@ -31,7 +31,8 @@ TEST(Api, ParametersAreTheRowAsRead) {
   EXPECT_EQ(b.api.parameter("AHTS"), b.core.input[ver::Key::AHTS]);
   EXPECT_EQ(b.api.parameter("NMAXIT"), 60.0);
   EXPECT_FALSE(b.api.parameter("NOPE").has_value());
-  EXPECT_EQ(ver::api::Material::parameter_names().size(), 33u);
+  EXPECT_EQ(b.api.parameter("FRAME"), 0.0);
+  EXPECT_EQ(ver::api::Material::parameter_names().size(), 34u);
 }
 
 TEST(Api, UnknownMaterialNamesTheFile) {

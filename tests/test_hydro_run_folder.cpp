@@ -352,16 +352,13 @@ TEST(RunFolder, NoRangeWarningForTheFastestShippedDecks) {
 
 TEST(RunFolder, ShockSaysWhatToChangeOnACoarseMesh) {
   const fs::path d = dir("coarse");
-  // 48 cells: only the last profile has a shocked layer, so there is no shock velocity (with 46
-  // or fewer the front has already left the sand; 53 and 55 give a state). Before the frame's
-  // entropy (docs/update.md) the 48-cell layer held no pure core cell instead; no mesh of 36 ..
-  // 70 cells of the 5, 7 and 9 km/s plate decks gives that message now.
+  // 48 cells: the shocked layer of the last profile is too coarse to hold a pure core cell
+  // (with 40 or fewer the front has already left the sand; from 80 on a state is found)
   ASSERT_EQ(run("run " + kSand + " --out " + d.string() + " --cells 48 --quiet").code, 0);
   const Result r = run("shock " + d.string());
   EXPECT_EQ(r.code, 3) << r.out;
-  EXPECT_NE(r.out.find("the shock velocity needs two"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("\"hint\": \"write profiles more often (control edit"), std::string::npos)
-      << r.out;
+  EXPECT_NE(r.out.find("no pure cell in the layer's core"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"hint\": \"refine the mesh (ver run --cells"), std::string::npos) << r.out;
 }
 
 }  // namespace

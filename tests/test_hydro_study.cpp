@@ -118,19 +118,12 @@ TEST(ShockState, UnshockedOrOverrunTargetsHaveNoState) {
   EXPECT_NE(one.reason.find("1 profile"), std::string::npos) << one.reason;
 }
 
-// 4 cm of sand for 5.5 us: the layer's kinetics (compaction and heat exchange, about 1 us) have
-// had time to make the wave nearly steady. At 2.2 us on 1.5 cm (the former set-up) the layer is
-// still compacting: pxx 10.39 +- 0.05 GPa against rho0 Us up = 10.95 +- 0.23 (the former code
-// at dt = 1e-10 s gives the same, 10.42 against 10.97; at its CFL 0.5 step the time-step error
-// of the kinetics, docs/host.md section 9.4, had compacted it faster: 11.19 against 11.30).
-// Measured here: pxx 10.60 +- 0.25 against 10.51 +- 0.22 GPa, rho 2.03 +- 0.17 against 2.30
-// +- 0.23 g/cm3.
 std::string sand_deck() {
   ver::test::CopperOnSand d;
-  d.tstop = 5.5e-6;
-  d.edit = 1.1e-6;
-  d.cells = 600;
-  d.x1 = 5.0;
+  d.tstop = 2.2e-6;
+  d.edit = 0.44e-6;
+  d.cells = 300;
+  d.x1 = 2.5;
   d.flyer_end = 1.0;
   d.velocity = 5.0e5;
   return ver::test::copper_on_sand_deck(d);

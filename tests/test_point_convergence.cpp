@@ -78,8 +78,8 @@ double sigma11_to_density_2(double rate, const std::string& settings,
 
 /// The default run (global tolerance 1e-3) against a reference from fixed steps: Richardson
 /// between 8000 and 16000 steps (first order: s = 2 s_16000 - s_8000), itself checked against
-/// 4000 / 8000. Without the global control the 1e7 1/s run was 0.7 % off before the frame's
-/// entropy (docs/update.md) and is 2.3e-5 off now; the comparison can fail either way.
+/// 4000 / 8000. Without the global control the 1e7 1/s run is 0.7 % off (the finding),
+/// so the comparison can fail.
 void expect_default_within_global_tolerance(double rate) {
   const double length = std::log(2.0 / 0.4) / rate;  // s
   const auto fixed = [&](int n) {
@@ -114,20 +114,17 @@ TEST(PointGlobalError, DefaultWithin1e3OfAConvergedRunAt1e7) {
   expect_default_within_global_tolerance(1e7);
 }
 
-/// The control is what makes the difference where the local tolerance is not enough: at 1e7 1/s
-/// the local tolerance 1e-4 alone gives 2.3e-5 (since the frame's entropy, docs/update.md;
-/// formerly 0.7 %, which the default global tolerance 1e-3 caught), so a global tolerance of
-/// 1e-5 must tighten it: 3 pilot passes, local tolerance 9.0e-7, sigma11 moves by 2.2e-5.
+/// The control is what makes the difference: switched off, the 1e7 1/s run keeps the local
+/// tolerance 1e-4 and its error is several times the global tolerance; its estimate says so.
 TEST(PointGlobalError, SwitchedOffTheLocalToleranceAloneIsNotEnoughAt1e7) {
   const double rate = 1e7;
   ver::point::RunStats off, on;
   const double s_off = sigma11_to_density_2(rate, "global_tolerance = 0\n", &off);
-  const double s_on = sigma11_to_density_2(rate, "global_tolerance = 1e-5\n", &on);
+  const double s_on = sigma11_to_density_2(rate, "", &on);
   EXPECT_EQ(off.global.passes, 0);
   EXPECT_GT(on.global.passes, 1);  // the pilot found the first local tolerance too loose
   EXPECT_LT(on.global.local_tolerance, 1e-4);
-  EXPECT_LE(on.global.estimate, 1e-5);
-  EXPECT_GT(std::abs(s_off - s_on) / std::abs(s_on), 1e-5);
+  EXPECT_GT(std::abs(s_off - s_on) / std::abs(s_on), 2e-3);
 }
 
 }  // namespace

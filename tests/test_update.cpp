@@ -77,10 +77,7 @@ TEST(Update, BackwardEulerResidualsVanish) {
   const CellResult r = update_cell(k, levels, in, isv);
   ASSERT_EQ(r.status, UpdateStatus::kOk) << describe(r.status);
   EXPECT_LT(isv.theta, before.theta);  // compacted
-  EXPECT_EQ(r.frame_fallbacks, 0);
-  EXPECT_GT(r.S_frame, before.S_old);  // the step's own dissipation
-  // Re-evaluate the state in which theta and chi were solved: (rho_new, the frame's entropy),
-  // the returned theta
+  // Re-evaluate the state in which theta and chi were solved: (rho_new, S_n), the returned theta
   // and chi, and the solid's strain predicted at n+1: the elastic trial a* = a_n + dt D'/rho_half
   // (a_n = 0 here) returned with G2 at (rho_new, theta_n).
   const double rho_half = 0.5 * (before.rho_old + in.rho_new);
@@ -98,7 +95,7 @@ TEST(Update, BackwardEulerResidualsVanish) {
   eos::MixtureIsv e = eos_isv(isv);
   e.e = {(1 - isv.theta) * a11, (1 - isv.theta) * -0.5 * a11, 0, 0, 0};
   e.lambda = {-a11, 0.5 * a11, 0, 0, 0};
-  const eos::MixturePoint s = eos::evaluate(k.eos, in.rho_new, r.S_frame, e);
+  const eos::MixturePoint s = eos::evaluate(k.eos, in.rho_new, before.S_old, e);
   const double theta0 = theta0_of_pressure(k.compaction, in.p_old);
   const double psi = s.Pi0 * psi0(k.compaction, isv.theta, theta0);
   EXPECT_NEAR(isv.theta - before.theta + dt * psi, 0.0, 1e-12);  // eq. 4
@@ -127,17 +124,11 @@ TEST(Update, HeatExchangeLevels) {
     const double r0 = std::log(s0.gas.T / s0.solid.T);
     ASSERT_NEAR(r0, 6.0, 1e-12);
     const double chi_before = isv.chi;
-    // At rest, 20 steps of 10 us: the exchange time of the 0.1 mm grains is much shorter. No
-    // work is done: the host's EOS call at the energy of n gives the next step's S_n (VERSTO).
-    const double e0 = s0.e;
+    // At rest, 20 steps of 10 us: the exchange time of the 0.1 mm grains is much shorter.
     CellResult r;
     for (int step = 0; step < 20; ++step) {
       r = update_cell(k, levels, uniaxial(isv.rho_old, isv.rho_old, 1.0, 0.0), isv);
       ASSERT_EQ(r.status, UpdateStatus::kOk);
-      EXPECT_EQ(r.frame_fallbacks, 0);
-      const eos::MixturePoint host = eos::energy_form(k.eos, isv.rho_old, e0, eos_isv(isv));
-      ASSERT_EQ(host.status, eos::EosStatus::kOk);
-      isv.S_old = host.S;
     }
     const eos::MixturePoint s = eos::evaluate(k.eos, isv.rho_old, isv.S_old, eos_isv(isv));
     const double ratio = s.gas.T / s.solid.T;
@@ -163,8 +154,7 @@ TEST(Update, KineticHeatExchangeStepIsBetweenTheLimits) {
     CeIsv isv = start;
     const CellResult r = update_cell(k, ModelLevels{}, uniaxial(0.4, 0.4, dt, 0.0), isv);
     ASSERT_EQ(r.status, UpdateStatus::kOk);
-    EXPECT_EQ(r.frame_fallbacks, 0) << dt;
-    const eos::MixturePoint s = eos::evaluate(k.eos, 0.4, r.S_frame, eos_isv(isv));
+    const eos::MixturePoint s = eos::evaluate(k.eos, 0.4, isv.S_old, eos_isv(isv));
     const double ratio = std::log(s.gas.T / s.solid.T);
     EXPECT_GT(ratio, 0.0) << dt;
     EXPECT_LT(ratio, 6.0) << dt;
@@ -176,9 +166,12 @@ TEST(Update, KineticHeatExchangeStepIsBetweenTheLimits) {
 // holds the energy of the host's work. A cell at rest with a hot gas and open pores: no work,
 // so that state keeps the energy of n, and the host's EOS call at that energy returns the
 // frame's entropy; its rise is the step's own production (eq. 20), to first order in dt.
+// FRAME = 1 (ModelLevels::frame_entropy); the default FRAME = 0 solves at S_n.
 TEST(Update, TheFrameEntropyKeepsTheEnergyOfAStepWithoutWork) {
   const Material m = sand();
   const UpdateConstants k = update_constants(m);
+  ModelLevels frame;
+  frame.frame_entropy = true;
   CeIsv start = initial(m);
   start.S_old = 4.0 * start.c * k.eos.gas.cv;
   start.chi = start.S_old;
@@ -186,7 +179,7 @@ TEST(Update, TheFrameEntropyKeepsTheEnergyOfAStepWithoutWork) {
   double last_gap = 1.0;
   for (double dt : {1e-2, 1e-3, 1e-4}) {
     CeIsv isv = start;
-    const CellResult r = update_cell(k, ModelLevels{}, uniaxial(0.4, 0.4, dt, 0.0), isv);
+    const CellResult r = update_cell(k, frame, uniaxial(0.4, 0.4, dt, 0.0), isv);
     ASSERT_EQ(r.status, UpdateStatus::kOk);
     EXPECT_EQ(r.frame_fallbacks, 0);
     EXPECT_GT(r.entropy_iterations, 2) << dt;
@@ -208,6 +201,21 @@ TEST(Update, TheFrameEntropyKeepsTheEnergyOfAStepWithoutWork) {
   EXPECT_LT(last_gap, 1e-4);
 }
 
+// The default (FRAME = 0) solves the kinetics at S_n, the former frame (docs/update.md).
+TEST(Update, TheDefaultFrameIsTheEntropyAtN) {
+  const Material m = sand();
+  const UpdateConstants k = update_constants(m);
+  ASSERT_FALSE(ModelLevels{}.frame_entropy);
+  CeIsv start = initial(m);
+  start.S_old = 4.0 * start.c * k.eos.gas.cv;
+  start.chi = start.S_old;
+  CeIsv isv = start;
+  const CellResult r = update_cell(k, ModelLevels{}, uniaxial(0.4, 0.4, 1e-3, 0.0), isv);
+  ASSERT_EQ(r.status, UpdateStatus::kOk);
+  EXPECT_EQ(r.S_frame, start.S_old);
+  EXPECT_EQ(r.frame_fallbacks, 0);
+}
+
 TEST(Update, EquilibriumCompactionBalancesPi0) {
   const Material m = sand();
   const UpdateConstants k = update_constants(m);
@@ -219,8 +227,7 @@ TEST(Update, EquilibriumCompactionBalancesPi0) {
   const CellInput in = uniaxial(isv.rho_old, 0.5, 1e-3, 0.0);
   const CellResult r = update_cell(k, levels, in, isv);
   ASSERT_EQ(r.status, UpdateStatus::kOk);
-  EXPECT_EQ(r.frame_fallbacks, 0);
-  const eos::MixturePoint s = eos::evaluate(k.eos, in.rho_new, r.S_frame, eos_isv(isv));
+  const eos::MixturePoint s = eos::evaluate(k.eos, in.rho_new, isv.S_old, eos_isv(isv));
   EXPECT_NEAR(s.Pi0 * in.rho_new, 0.0, 1e-10 * s.solid.p + 1e-13);
   EXPECT_GT(isv.theta, theta0_of_pressure(k.compaction, 0.0));
 }

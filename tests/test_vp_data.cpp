@@ -469,12 +469,13 @@ TEST(VpDataOptions, DefaultsAreTheFullModel) {
   EXPECT_EQ(o.fit, ver::YieldFitForm::kAsPrinted);
   EXPECT_EQ(o.levels.solver.tolerance, 1e-13);
   EXPECT_EQ(o.levels.solver.max_iterations, 60);
+  EXPECT_FALSE(o.levels.frame_entropy);  // FRAME = 0: the kinetics at S_n
 }
 
 TEST(VpDataOptions, AreReadWithTheirLines) {
   const VpData d = parse(sand_row() +
                          "  STRENGTH = 0  HEATX = 2\n  compact = 1, YFIT = 1 NTOL = 1d-10\n"
-                         "  NMAXIT = 25\n");
+                         "  NMAXIT = 25\n  FRAME = 1\n");
   ASSERT_TRUE(d.ok()) << ver::format_all(d.errors);
   const ver::MaterialRecord& r = d.materials[0];
   EXPECT_FALSE(r.options.levels.strength);
@@ -485,6 +486,9 @@ TEST(VpDataOptions, AreReadWithTheirLines) {
   EXPECT_EQ(r.options.levels.solver.max_iterations, 25);
   EXPECT_EQ(r.option_line[static_cast<std::size_t>(ver::OptionKey::HEATX)], kRowLines + 1);
   EXPECT_EQ(r.option_line[static_cast<std::size_t>(ver::OptionKey::NMAXIT)], kRowLines + 3);
+  EXPECT_TRUE(r.options.levels.frame_entropy);
+  EXPECT_EQ(r.option_line[static_cast<std::size_t>(ver::OptionKey::FRAME)], kRowLines + 4);
+  EXPECT_EQ(r.option_line[static_cast<std::size_t>(ver::OptionKey::STRENGTH)], kRowLines + 1);
 }
 
 TEST(VpDataOptions, BadValuesNameTheKeyAndTheAllowedValues) {
@@ -494,6 +498,10 @@ TEST(VpDataOptions, BadValuesNameTheKeyAndTheAllowedValues) {
                    {"1 on", "0 off"});
   expect_one_error(parse(sand_row() + "  NTOL = 0\n"), kRowLines + 1, "NTOL", {"(0, 1e-3]"});
   expect_one_error(parse(sand_row() + "  NMAXIT = 2.5\n"), kRowLines + 1, "NMAXIT", {"[1, 1000]"});
+  expect_one_error(parse(sand_row() + "  FRAME = 2\n"), kRowLines + 1, "FRAME",
+                   {"FRAME = 2", "0 at S_n", "1 at the step's end state"});
+  expect_one_error(parse(sand_row() + "  NTOL = 1d-12\n  FRAME = 0.5\n"), kRowLines + 2, "FRAME",
+                   {"FRAME = 0.5"});
   expect_one_error(parse(sand_row() + "  COMPACT = x\n"), kRowLines + 1, "COMPACT",
                    {"not a number"});
   expect_one_error(parse(sand_row() + "  YFIT = 1\n  YFIT = 0\n"), kRowLines + 2, "YFIT",

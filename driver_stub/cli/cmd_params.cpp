@@ -43,6 +43,7 @@ void write_levels(JsonWriter& json, const ModelLevels& l) {
   json.string("compaction", kCompaction[static_cast<int>(l.compaction)]);
   json.number("newton_tolerance", l.solver.tolerance);
   json.integer("newton_max_iterations", l.solver.max_iterations);
+  json.string("kinetics_entropy", l.frame_entropy ? "end state (FRAME = 1)" : "S_n (FRAME = 0)");
   json.end();
 }
 

@@ -38,7 +38,7 @@ subroutine legacy_checks(path, nfail)
   integer, intent(out) :: nfail
   external :: legacy_logmes, legacy_bombed, legacy_faterr
   external :: verreg, uinep, verdes
-  double precision :: ui(33)
+  double precision :: ui(34)
   character(len=80) :: text
   integer :: ierr
   character(len=256) :: padded

@@ -22,6 +22,7 @@ constexpr std::array<std::pair<std::string_view, int>, VER_NUI> kKeys{{
     {"AKG", VER_UI_AKG},           {"AKS", VER_UI_AKS},     {"AHTS", VER_UI_AHTS},
     {"STRENGTH", VER_UI_STRENGTH}, {"HEATX", VER_UI_HEATX}, {"COMPACT", VER_UI_COMPACT},
     {"YFIT", VER_UI_YFIT},         {"NTOL", VER_UI_NTOL},   {"NMAXIT", VER_UI_NMAXIT},
+    {"FRAME", VER_UI_FRAME},
 }};
 
 bool same(std::string_view a, std::string_view b) {
@@ -44,7 +45,7 @@ std::optional<int> ui_index(std::string_view name) {
 std::string_view ui_key_list() {
   return "RHO, C0G, GAMG, RHOS, C0S, B0S, ALF, BET, GAMS, CVS, PRS0, LGEP1, LGEP2, Y1C, Y2C, "
          "Y1T, Y2T, AN2, AM2, TET00, PCR, ANCR, PSI00, D0, AKG, AKS, AHTS, STRENGTH, HEATX, "
-         "COMPACT, YFIT, NTOL, NMAXIT";
+         "COMPACT, YFIT, NTOL, NMAXIT, FRAME";
 }
 
 }  // namespace ver::hydro
