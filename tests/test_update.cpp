@@ -162,6 +162,60 @@ TEST(Update, KineticHeatExchangeStepIsBetweenTheLimits) {
   }
 }
 
+// The frame's entropy (docs/update.md): the kinetics are solved at the S where the state at n+1
+// holds the energy of the host's work. A cell at rest with a hot gas and open pores: no work,
+// so that state keeps the energy of n, and the host's EOS call at that energy returns the
+// frame's entropy; its rise is the step's own production (eq. 20), to first order in dt.
+// FRAME = 1 (ModelLevels::frame_entropy); the default FRAME = 0 solves at S_n.
+TEST(Update, TheFrameEntropyKeepsTheEnergyOfAStepWithoutWork) {
+  const Material m = sand();
+  const UpdateConstants k = update_constants(m);
+  ModelLevels frame;
+  frame.frame_entropy = true;
+  CeIsv start = initial(m);
+  start.S_old = 4.0 * start.c * k.eos.gas.cv;
+  start.chi = start.S_old;
+  const double e_n = eos::evaluate(k.eos, 0.4, start.S_old, eos_isv(start)).e;
+  double last_gap = 1.0;
+  for (double dt : {1e-2, 1e-3, 1e-4}) {
+    CeIsv isv = start;
+    const CellResult r = update_cell(k, frame, uniaxial(0.4, 0.4, dt, 0.0), isv);
+    ASSERT_EQ(r.status, UpdateStatus::kOk);
+    EXPECT_EQ(r.frame_fallbacks, 0);
+    EXPECT_GT(r.entropy_iterations, 2) << dt;
+    const double rise = r.S_frame - start.S_old;
+    EXPECT_GT(rise, 0.0) << dt;
+    // g = e - e_n to sqrt(tol) = 3e-7 of g(S_n), the energy the relaxation released at S_n
+    const double g_n = eos::evaluate(k.eos, 0.4, start.S_old, eos_isv(isv)).e - e_n;
+    EXPECT_LT(g_n, 0.0) << dt;
+    const double e = eos::evaluate(k.eos, 0.4, r.S_frame, eos_isv(isv)).e;
+    EXPECT_NEAR(e, e_n, 1e-6 * std::abs(g_n) + 1e-13 * std::abs(e_n)) << dt;
+    const eos::MixturePoint host = eos::energy_form(k.eos, 0.4, e_n, eos_isv(isv));
+    ASSERT_EQ(host.status, eos::EosStatus::kOk);
+    EXPECT_NEAR(host.S, r.S_frame, 1e-5 * rise) << dt;
+    // rise against production: 3.4e-3, 3.4e-4, 5.4e-5 of the rise measured (first order)
+    const double gap = std::abs(rise - r.entropy_production) / rise;
+    EXPECT_LT(gap, 0.3 * last_gap) << dt;
+    last_gap = gap;
+  }
+  EXPECT_LT(last_gap, 1e-4);
+}
+
+// The default (FRAME = 0) solves the kinetics at S_n, the former frame (docs/update.md).
+TEST(Update, TheDefaultFrameIsTheEntropyAtN) {
+  const Material m = sand();
+  const UpdateConstants k = update_constants(m);
+  ASSERT_FALSE(ModelLevels{}.frame_entropy);
+  CeIsv start = initial(m);
+  start.S_old = 4.0 * start.c * k.eos.gas.cv;
+  start.chi = start.S_old;
+  CeIsv isv = start;
+  const CellResult r = update_cell(k, ModelLevels{}, uniaxial(0.4, 0.4, 1e-3, 0.0), isv);
+  ASSERT_EQ(r.status, UpdateStatus::kOk);
+  EXPECT_EQ(r.S_frame, start.S_old);
+  EXPECT_EQ(r.frame_fallbacks, 0);
+}
+
 TEST(Update, EquilibriumCompactionBalancesPi0) {
   const Material m = sand();
   const UpdateConstants k = update_constants(m);
