@@ -139,8 +139,8 @@ TEST(AbiLayout, HeaderAndFortranModuleAgree) {
   EXPECT_GT(h.size(), 140u);
   EXPECT_EQ(h, f);
   const std::string module = read(kGenerated / "abi/ver_abi.f90");
-  EXPECT_NE(module.find("VER_LAYOUT_TAG = 100001.0_c_double"), std::string::npos);
-  EXPECT_NE(read(kGenerated / "abi/ver_abi.h").find("#define VER_LAYOUT_TAG 100001.0"),
+  EXPECT_NE(module.find("VER_LAYOUT_TAG = 100002.0_c_double"), std::string::npos);
+  EXPECT_NE(read(kGenerated / "abi/ver_abi.h").find("#define VER_LAYOUT_TAG 100002.0"),
             std::string::npos);
 }
 

@@ -123,7 +123,7 @@ const char* advection_name(ver::isv::Advection a) {
 
 // ---- the constants -------------------------------------------------------------------------
 
-constexpr long kAbiVersion = 1;
+constexpr long kAbiVersion = 2;  // 2: UI grew to 34 slots (FRAME, docs/abi.md section 3)
 
 std::vector<Section> sections() {
   using ver::isv::table::kRows;
