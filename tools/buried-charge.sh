@@ -112,7 +112,8 @@ s = json.load(open(os.path.join(d, "summary.json")))
 w = json.load(open(os.path.join(d, "timing.json")))
 status = s["status"].split(":")[0]
 if os.path.exists(d + ".stalled"):
-    status = "stalled (" + open(d + ".stalled").read().strip() + ")"
+    why = open(d + ".stalled").read().strip()
+    status = ("interrupted (" if why.startswith("wall") else "stalled (") + why + ")"
 cpu = ""
 if os.path.exists(timef):
     f = open(timef).read().split()
