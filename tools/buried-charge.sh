@@ -58,11 +58,11 @@ else
   "$py" "$here/tools/buried_charge_decks.py" "${gen[@]}" --out "$out/decks" \
     --vpdata "$here/data/VP_data" > "$out/decks.txt"
 fi
-# one run: ver run with the stall watchdog (the progress lines' dt, line-buffered by stdbuf)
+# one run: ver run with the stall watchdog (the progress lines' dt; ver run flushes each line)
 run_one() {
   local deck=$1 run_dir=$2 log=$3 pid rc=0 dt start=$SECONDS
   rm -f "$run_dir.stalled"
-  stdbuf -oL "$ver" run "$deck" --out "$run_dir" --force --threads "$threads" > "$log" 2>&1 &
+  "$ver" run "$deck" --out "$run_dir" --force --threads "$threads" > "$log" 2>&1 &
   pid=$!
   if [ "$stall_dt" != 0 ] || [ "$max_wall" != 0 ]; then
     while kill -0 "$pid" 2> /dev/null; do
