@@ -67,6 +67,29 @@ DrvData compression_block(const HostMaterial& m, int n, int nx) {
   return b;
 }
 
+/// The C++ core's update of cell i of a VERDRV block (host units converted to the model's): its
+/// result, the extra variables at n and the host column VERDRV should write (the block's column
+/// with the CE group stored).
+struct CoreCell {
+  ver::CellResult result;
+  ver::CeIsv before;
+  std::vector<double> sv;
+};
+
+CoreCell core_update(const ver::UpdateConstants& k, const ver::ModelLevels& levels,
+                     const DrvData& in, int i) {
+  ver::CellInput ci;
+  for (int j = 0; j < 6; ++j) ci.D[j] = in.d[6 * i + j] * host::kStrainRate.to_model;
+  ci.dt = in.dt * host::kTime.to_model;
+  ci.rho_new = in.rho[i];
+  ci.p_old = in.p[i] * host::kPressure.to_model;
+  ver::CeIsv isv = ver::isv::load_ce(in.sv.data() + in.nx * i);
+  CoreCell cell{ver::update_cell(k, levels, ci, isv), ver::isv::load_ce(in.sv.data() + in.nx * i),
+                std::vector<double>(in.sv.begin() + in.nx * i, in.sv.begin() + in.nx * (i + 1))};
+  ver::isv::store_ce(cell.before, isv, cell.sv.data());
+  return cell;
+}
+
 class AbiDrv : public ver::test::SandDeckAndCore {};
 
 TEST_F(AbiDrv, EqualsUpdateCellBitForBit) {
@@ -77,14 +100,8 @@ TEST_F(AbiDrv, EqualsUpdateCellBitForBit) {
   const ver::UpdateConstants k = ver::update_constants(core_);
   const ver::ModelLevels levels;
   for (int i = 0; i < b.n; ++i) {
-    ver::CellInput ci;
-    for (int j = 0; j < 6; ++j) ci.D[j] = in.d[6 * i + j] * host::kStrainRate.to_model;
-    ci.dt = in.dt * host::kTime.to_model;
-    ci.rho_new = in.rho[i];
-    ci.p_old = in.p[i] * host::kPressure.to_model;
-    ver::CeIsv isv = ver::isv::load_ce(in.sv.data() + in.nx * i);
-    const ver::CeIsv before = isv;
-    const ver::CellResult r = ver::update_cell(k, levels, ci, isv);
+    const CoreCell cell = core_update(k, levels, in, i);
+    const ver::CellResult& r = cell.result;
     ASSERT_EQ(r.status, ver::UpdateStatus::kOk) << i;
     EXPECT_EQ(b.ist[i], VER_CELL_OK);
     for (int j = 0; j < 6; ++j) EXPECT_EQ(b.sig[6 * i + j], r.s[j] * host::kPressure.to_host);
@@ -92,8 +109,7 @@ TEST_F(AbiDrv, EqualsUpdateCellBitForBit) {
     EXPECT_EQ(b.nit[3 * i + VER_NIT_COMPACTION - 1], r.compaction_iterations);
     EXPECT_EQ(b.nit[3 * i + VER_NIT_HEAT - 1], r.heat_iterations);
     EXPECT_EQ(b.nit[3 * i + VER_NIT_STRENGTH - 1], r.strength_iterations);
-    std::vector<double> expect(in.sv.begin() + in.nx * i, in.sv.begin() + in.nx * (i + 1));
-    ver::isv::store_ce(before, isv, expect.data());
+    const std::vector<double>& expect = cell.sv;
     for (int j = 0; j < b.nx; ++j) EXPECT_EQ(b.sv[b.nx * i + j], expect[j]) << i << " " << j;
     EXPECT_EQ(b.sv[b.nx * i + 15], 42.0);
     // Physics seen from the host: compaction, deviator trace-free, tension positive.
@@ -123,20 +139,14 @@ TEST_F(AbiDrv, FrameOneIsTheFrameEntropySolve) {
   levels.frame_entropy = true;
   int differ = 0;
   for (int i = 0; i < frame.n; ++i) {
-    ver::CellInput ci;
-    for (int j = 0; j < 6; ++j) ci.D[j] = in.d[6 * i + j] * host::kStrainRate.to_model;
-    ci.dt = in.dt * host::kTime.to_model;
-    ci.rho_new = in.rho[i];
-    ci.p_old = in.p[i] * host::kPressure.to_model;
-    ver::CeIsv isv = ver::isv::load_ce(in.sv.data() + in.nx * i);
-    const ver::CeIsv before = isv;
-    const ver::CellResult r = ver::update_cell(k, levels, ci, isv);
+    const CoreCell cell = core_update(k, levels, in, i);
+    const ver::CellResult& r = cell.result;
     ASSERT_EQ(r.status, ver::UpdateStatus::kOk) << i;
     EXPECT_EQ(r.frame_fallbacks, 0) << i;
-    EXPECT_GT(r.S_frame, before.S_old) << i;  // the step's dissipation raised the frame's entropy
+    EXPECT_GT(r.S_frame, cell.before.S_old)
+        << i;  // the step's dissipation raised the frame's entropy
     for (int j = 0; j < 6; ++j) EXPECT_EQ(frame.sig[6 * i + j], r.s[j] * host::kPressure.to_host);
-    std::vector<double> expect(in.sv.begin() + in.nx * i, in.sv.begin() + in.nx * (i + 1));
-    ver::isv::store_ce(before, isv, expect.data());
+    const std::vector<double>& expect = cell.sv;
     for (int j = 0; j < frame.nx; ++j) EXPECT_EQ(frame.sv[frame.nx * i + j], expect[j]) << i;
     const int tet = frame.nx * i + VER_CE_TET - 1;
     if (frame.sv[tet] != at_n.sv[tet]) ++differ;
