@@ -38,7 +38,8 @@ CONFIG = ROOT / "data" / "extremes" / "matrix.json"
 DOC = ROOT / "docs" / "robustness.md"
 
 MASS_TOL = 1e-12
-ENERGY_TOL = 1e-2
+# The largest balance of the matrix is 2.1e-4 (docs/robustness.md): five times that, rounded up.
+ENERGY_TOL = 1e-3
 # The sand's specific heat scale: cvs = 7.5e-4 (km/s)^2/K = 7.5e6 erg/(g K) = 8.7e10 erg/(g eV).
 CV_REF = 7.5e6 * 11604.51812
 ENTROPY_TOL = 1e-6
