@@ -190,9 +190,10 @@ endboundary
           "bad.in:19: keyword 'boundary'"})
       EXPECT_NE(m.find(want), std::string::npos) << want << "\n in:\n" << m;
   }
-  // the cross-block rules once the blocks are clean: a missing material, a hole
+  // the cross-block rules once the blocks are clean: a missing material, a hole (void) in
+  // Lagrangian mode
   const std::string rules = R"(control
-  tstop = 1e-6  mode = eulerian
+  tstop = 1e-6  mode = lagrangian
 endcontrol
 mesh
   geometry = planar  r1 = 1  z1 = 1  nr = 4  nz = 4
@@ -214,8 +215,9 @@ enddiatom
     FAIL() << "no error";
   } catch (const ver::hydro::DeckError& e) {
     const std::string m = e.what();
-    for (const char* want : {"rules.in:14: keyword 'material': package 'b': material 5",
-                             "keyword 'diatom': the packages must fill the mesh"})
+    for (const char* want :
+         {"rules.in:14: keyword 'material': package 'b': material 5",
+          "keyword 'diatom': in Lagrangian mode the packages must fill the mesh"})
       EXPECT_NE(m.find(want), std::string::npos) << want << "\n in:\n" << m;
   }
 }

@@ -205,7 +205,7 @@ TEST(Hydro2dTracers, TheCsvHasTheHostsHeaderAndReadsBackToTheRecords) {
   EXPECT_EQ(lines[3], header);
   EXPECT_EQ(lines[3],
             "t,r_tracer,z_tracer,ur_tracer,uz_tracer,i,j,vf_gas,vf_helium,rho,p,T,e,u_r,u_z,q,"
-            "rho_gas,p_gas,T_gas,e_gas,rho_helium,p_helium,T_helium,e_helium");
+            "rho_gas,p_gas,T_gas,e_gas,rho_helium,p_helium,T_helium,e_helium,void_fraction");
   const auto& hist = series.tracers.history[0];
   for (std::size_t row = 0; row < 13; ++row) {
     std::stringstream ss(lines[4 + row]);

@@ -83,7 +83,7 @@ TEST(Hydro2dVtk, TheRealReaderReadsTheHostsValues) {
   while (fgets(buf, sizeof buf, pipe) != nullptr) out += buf;
   const int status = pclose(pipe);
   EXPECT_EQ(status, 0) << out;
-  EXPECT_NE(out.find("run_0001.vts: 16 fields, 48 cells agree"), std::string::npos) << out;
+  EXPECT_NE(out.find("run_0001.vts: 17 fields, 48 cells agree"), std::string::npos) << out;
 }
 
 TEST(Hydro2dVtk, AnUnwritableFileIsNamed) {

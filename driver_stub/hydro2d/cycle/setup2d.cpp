@@ -7,6 +7,7 @@
 #include "driver_stub/hydro/materials/ideal_gas.hpp"
 #include "driver_stub/hydro2d/cycle/balance2d.hpp"
 #include "driver_stub/hydro2d/cycle/boundary2d.hpp"
+#include "driver_stub/hydro2d/cycle/fill2d.hpp"
 #include "driver_stub/hydro2d/cycle/host2d.hpp"
 #include "driver_stub/hydro2d/cycle/material_calls2d.hpp"
 #include "driver_stub/hydro2d/cycle/rows2d.hpp"
@@ -16,14 +17,6 @@
 namespace ver::hydro2d {
 
 namespace {
-
-bool inside(const Region2d& g, double r, double z) {
-  if (g.shape == Shape2d::kDisk) {
-    const double dr = r - g.r_c, dz = z - g.z_c;
-    return dr * dr + dz * dz <= g.radius * g.radius;
-  }
-  return r >= g.r_lo && r <= g.r_hi && z >= g.z_lo && z <= g.z_hi;
-}
 
 void check_setup(const Setup2d& s) {
   const bool axis_low = s.sides[static_cast<int>(Side::kRLow)] == Boundary2d::kAxis;
@@ -130,35 +123,55 @@ void check_densities(const Host2d& h) {
   }
 }
 
-/// Every cell's material from the last region holding its centre: volume, density, mass, the
-/// extra variables' initial values and the material's initial value (the energy, or the
-/// temperature for the kinds that start from one, into `temperature`).
+/// Every cell's materials from the regions (cycle/fill2d.hpp: a filled cell is the last region
+/// holding its centre, a cell reaching into the void gets each region's share and the rest is
+/// void; Lagrangian mode refuses void): volume, density, mass, the extra variables' initial
+/// values and the material's initial value (the energy, or the temperature for the kinds that
+/// start from one, into `temperature`). Two regions of one material in a cell: the material
+/// takes their volumes and the state of the region with the larger share.
 void fill_cells(Host2d& h, std::vector<std::vector<double>>& temperature) {
   State2d& s = h.state;
   const RzMesh& m = s.mesh;
+  const std::vector<Region2d>& regions = h.setup.regions;
+  std::vector<double> share, best(h.materials.size());
+  std::vector<const Region2d*> state(h.materials.size());
   for (int j = 0; j < m.nz; ++j)
     for (int i = 0; i < m.nr; ++i) {
-      const double rc = 0.5 * (m.r[i] + m.r[i + 1]), zc = 0.5 * (m.z[j] + m.z[j + 1]);
-      const Region2d* owner = nullptr;
-      for (const Region2d& g : h.setup.regions)
-        if (inside(g, rc, zc)) owner = &g;
-      if (owner == nullptr)
+      const double void_fraction =
+          cell_fill(m.geometry, regions, m.r[i], m.r[i + 1], m.z[j], m.z[j + 1], share);
+      if (void_fraction > 0.0 && !h.setup.control.eulerian)
         throw std::invalid_argument(fmt::format(
-            "regions: cell ({}, {}) at r = {} cm, z = {} cm has no material", i, j, rc, zc));
-      const int c = m.cell(i, j), k = owner->material;
-      const hydro::Material& mat = h.materials[k];
-      hydro::MaterialField& f = s.mats[k];
-      f.vol[c] = m.cell_volume(i, j);
-      f.rho[c] = owner->rho;
-      f.mass[c] = owner->rho * f.vol[c];
-      const double value = mat.model->initial_value(state_of(*owner));
-      if (mat.model->starts_from_temperature()) {
-        temperature[k][c] = value;
-      } else {
-        f.e[c] = value;
+            "regions: cell ({}, {}) at r = {} cm, z = {} cm is {:.3g} void: in Lagrangian mode "
+            "the regions must fill the mesh",
+            i, j, 0.5 * (m.r[i] + m.r[i + 1]), 0.5 * (m.z[j] + m.z[j + 1]), void_fraction));
+      const int c = m.cell(i, j);
+      std::fill(best.begin(), best.end(), 0.0);
+      std::fill(state.begin(), state.end(), nullptr);
+      for (std::size_t g = 0; g < regions.size(); ++g) {
+        if (!(share[g] > 0.0)) continue;
+        const int k = regions[g].material;
+        s.mats[k].vol[c] += share[g] * m.cell_volume(i, j);
+        if (share[g] > best[k]) {
+          best[k] = share[g];
+          state[k] = &regions[g];
+        }
       }
-      for (int r = 0; r < mat.nxv(); ++r)
-        f.xv[static_cast<std::size_t>(mat.nxv()) * c + r] = mat.vars[r].init;
+      for (int k = 0; k < h.nmat(); ++k) {
+        if (state[k] == nullptr) continue;
+        const Region2d& owner = *state[k];
+        const hydro::Material& mat = h.materials[k];
+        hydro::MaterialField& f = s.mats[k];
+        f.rho[c] = owner.rho;
+        f.mass[c] = owner.rho * f.vol[c];
+        const double value = mat.model->initial_value(state_of(owner));
+        if (mat.model->starts_from_temperature()) {
+          temperature[k][c] = value;
+        } else {
+          f.e[c] = value;
+        }
+        for (int r = 0; r < mat.nxv(); ++r)
+          f.xv[static_cast<std::size_t>(mat.nxv()) * c + r] = mat.vars[r].init;
+      }
     }
 }
 
@@ -228,7 +241,7 @@ void fill_velocities(Host2d& h) {
   State2d& s = h.state;
   for (std::size_t n = 0; n < s.r.size(); ++n)
     for (const Region2d& g : h.setup.regions) {
-      if (!inside(g, s.r[n], s.z[n])) continue;
+      if (!region_holds(g, s.r[n], s.z[n])) continue;
       s.ur[n] = g.ur;
       s.uz[n] = g.uz;
       if (g.velocity == VelocityField::kCylindrical) {

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -15,7 +16,9 @@
 #include "driver_stub/hydro/input/deck_reader.hpp"
 #include "driver_stub/hydro/materials/material.hpp"
 #include "driver_stub/hydro/materials/material_kind.hpp"
+#include "driver_stub/hydro2d/cycle/fill2d.hpp"
 #include "driver_stub/hydro2d/input/deck2d_tracer.hpp"
+#include "driver_stub/hydro2d/mesh/rz_mesh.hpp"
 
 namespace ver::hydro2d {
 
@@ -328,31 +331,39 @@ void check_deck2d(Parse& p, DeckErrors& errors, std::set<std::string> unclean) {
         errors.add(error.what());
       }
     }
-  if (unclean.count("mesh2d") == 0 && unclean.count("diatom") == 0 && !s.regions.empty()) {
-    // every cell's centre in a package (the 2D host has no void yet)
-    const double dr = (s.r1 - s.r0) / s.nr, dz = (s.z1 - s.z0) / s.nz;
-    int empty = 0;
-    double r_empty = 0.0, z_empty = 0.0;
-    for (int j = 0; j < s.nz && empty == 0; ++j)
-      for (int i = 0; i < s.nr && empty == 0; ++i) {
-        const double rc = s.r0 + (i + 0.5) * dr, zc = s.z0 + (j + 0.5) * dz;
-        bool held = false;
-        for (const Region2d& g : s.regions) {
-          const bool in_box = rc >= g.r_lo && rc <= g.r_hi && zc >= g.z_lo && zc <= g.z_hi;
-          const bool in_disk = std::hypot(rc - g.r_c, zc - g.z_c) <= g.radius;
-          held = held || (g.shape == Shape2d::kBox ? in_box : in_disk);
-        }
-        if (!held) {
-          ++empty;
-          r_empty = rc;
-          z_empty = zc;
-        }
+  if (unclean.count("mesh2d") == 0 && unclean.count("diatom") == 0)
+    for (std::size_t g = 0; g < s.regions.size(); ++g) {
+      const Region2d& r = s.regions[g];
+      const bool box = r.shape == Shape2d::kBox;
+      const double dr = std::max({s.r0 - r.r_c, r.r_c - s.r1, 0.0});
+      const double dz = std::max({s.z0 - r.z_c, r.z_c - s.z1, 0.0});
+      const bool meets = box ? r.r_hi > s.r0 && r.r_lo < s.r1 && r.z_hi > s.z0 && r.z_lo < s.z1
+                             : std::hypot(dr, dz) < r.radius;
+      if (!meets)
+        errors.add(p.package_lines[g], "package",
+                   fmt::format("package '{}' holds no part of the mesh [{}, {}] x [{}, {}] cm",
+                               p.out.region_names[g], s.r0, s.r1, s.z0, s.z1));
+    }
+  // Lagrangian mode: the packages fill the mesh (no void, as in 1D); Eulerian mode: what no
+  // package fills is void (cycle/fill2d.hpp)
+  if (unclean.count("mesh2d") == 0 && unclean.count("diatom") == 0 &&
+      unclean.count("control") == 0 && !s.regions.empty() &&
+      d.control.mode == hydro::Mode::kLagrangian) {
+    const RzMesh m = make_uniform_mesh(s.geometry, s.r0, s.r1, s.nr, s.z0, s.z1, s.nz);
+    std::vector<double> share;
+    for (int j = 0; j < m.nz; ++j)
+      for (int i = 0; i < m.nr; ++i) {
+        const double void_fraction =
+            cell_fill(m.geometry, s.regions, m.r[i], m.r[i + 1], m.z[j], m.z[j + 1], share);
+        if (void_fraction == 0.0) continue;
+        errors.add(
+            0, "diatom",
+            fmt::format("in Lagrangian mode the packages must fill the mesh (no void; "
+                        "void needs mode = eulerian): the cell centred at r = {} cm, "
+                        "z = {} cm is {:.3g} void",
+                        0.5 * (m.r[i] + m.r[i + 1]), 0.5 * (m.z[j] + m.z[j + 1]), void_fraction));
+        return;
       }
-    if (empty > 0)
-      errors.add(0, "diatom",
-                 fmt::format("the packages must fill the mesh (no void in the 2D host yet): the "
-                             "cell centred at r = {} cm, z = {} cm is in none",
-                             r_empty, z_empty));
   }
 }
 

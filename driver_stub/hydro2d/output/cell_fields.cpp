@@ -29,6 +29,12 @@ std::vector<CellField> cell_fields(const Host2d& h,
     auto& vf = add("vf_" + h.setup.materials[k].name, 1);
     for (std::size_t c = 0; c < nc; ++c) vf[c] = s.mats[k].vol[c] / volume[c];
   }
+  auto& empty = add("void_fraction", 1);  // 1 - the materials' fractions
+  for (std::size_t c = 0; c < nc; ++c) {
+    double filled = 0.0;
+    for (const auto& f : s.mats) filled += f.vol[c] / volume[c];
+    empty[c] = void_fraction(filled);
+  }
   // the four fields first, then the references: a later push_back would move the earlier ones
   const std::size_t first = out.size();
   for (const char* name : {"rho", "p", "T", "e"}) add(name, 1);

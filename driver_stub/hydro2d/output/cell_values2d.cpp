@@ -9,6 +9,7 @@
 
 #include "driver_stub/hydro/output/profile.hpp"
 #include "driver_stub/hydro2d/mesh/volume_gradient.hpp"
+#include "driver_stub/hydro2d/output/cell_fields.hpp"
 #include "driver_stub/hydro2d/output/format_chunks2d.hpp"
 
 namespace ver::hydro2d {
@@ -35,6 +36,9 @@ std::vector<std::string> cell_columns2d(const Host2d& h,
     for (int x = 0; x < written_extra(h, extra_keys, k); ++x)
       c.push_back(extra_keys[k][x] + "_" + m);
   }
+  // 1 - the materials' fractions: last, so that the columns before it keep their places, and
+  // not a vf_ name (no material)
+  c.emplace_back("void_fraction");
   return c;
 }
 
@@ -47,11 +51,12 @@ void cell_values2d(const Host2d& h, int c, const std::vector<std::vector<std::st
   const int i = c % m.nr, j = c / m.nr;
   gather_quad(m.nr, i, j, s.r.data(), s.z.data(), qr, qz);
   const double v = quad_gradient(m.geometry, qr, qz).volume;
-  double mass = 0.0, p = 0.0, me = 0.0, mT = 0.0;
+  double mass = 0.0, p = 0.0, me = 0.0, mT = 0.0, filled = 0.0;
   for (const auto& f : s.mats) {
     const bool here = f.present(c);
     row.push_back(here ? f.vol[c] / v : 0.0);
     if (!here) continue;
+    filled += f.vol[c] / v;
     mass += f.mass[c];
     p += f.vol[c] / v * f.p[c];
     me += f.mass[c] * f.e[c];
@@ -69,6 +74,7 @@ void cell_values2d(const Host2d& h, int c, const std::vector<std::vector<std::st
     for (int x = 0; x < written_extra(h, extra_keys, k); ++x)
       row.push_back(here ? f.xv[static_cast<std::size_t>(c) * f.nxv + x] : 0.0);
   }
+  row.push_back(void_fraction(filled));
 }
 
 void write_cells_csv2d(const Host2d& h, const std::filesystem::path& file,

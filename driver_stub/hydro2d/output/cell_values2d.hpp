@@ -15,7 +15,8 @@ namespace ver::hydro2d {
 /// The names of cell_values2d's values: vf_<m> per material, the mixture's rho, p
 /// (volume-weighted), T, e (mass-weighted), u_r, u_z (the mean of the four nodes'), q, then per
 /// material rho_, p_, T_, e_<m> and its extra variables by the keys of extra_keys[m]
-/// (<key>_<m>; a material without keys writes none).
+/// (<key>_<m>; a material without keys writes none), last `void_fraction` (1 - the
+/// materials' fractions, at least 0).
 std::vector<std::string> cell_columns2d(
     const Host2d& h, const std::vector<std::vector<std::string>>& extra_keys = {});
 
