@@ -185,6 +185,36 @@ TEST(Hydro2dVoid, GasExpandsIntoVacuumAlongXInAPlanarStrip) {
   expect_expansion(false);
 }
 
+TEST(Hydro2dVoid, TwoThreadsGiveTheOneThreadStateBitForBit) {
+  // the gas into vacuum on 24 x 30 cells (several row chunks), r-z: a box of gas with a disk
+  // of gas on its top, so that mixed gas-void cells lie along a curved edge
+  const auto run = [](int threads) {
+    auto s = t2::gas_setup(Geometry::kAxisymmetric, 24, 30, 1.0, 1.0, kGamma, 1.0);
+    s.sides = {Boundary2d::kAxis, Boundary2d::kFree, Boundary2d::kWall, Boundary2d::kFree};
+    s.regions[0].z_hi = 0.55;
+    h2::Region2d cap = s.regions[0];
+    cap.shape = h2::Shape2d::kDisk;
+    cap.r_c = 0.0;
+    cap.z_c = 0.55;
+    cap.radius = 0.3;
+    s.regions.push_back(cap);
+    s.control.eulerian = true;
+    auto h = h2::make_host2d(s);
+    h2::use_threads2d(h, threads);
+    h2::advance2d(h, 0.05);
+    return h;
+  };
+  const auto one = run(1), two = run(2);
+  EXPECT_GT(one.state.cycle, 10);
+  EXPECT_TRUE(t2::same_state(one.state, two.state));
+  double gas_above = 0.0;  // the gas has moved into the void
+  const auto& m = one.state.mesh;
+  for (int j = 0; j < m.nz; ++j)
+    for (int i = 0; i < m.nr; ++i)
+      if (m.z[j] >= 0.9) gas_above += one.state.mats[0].mass[m.cell(i, j)];
+  EXPECT_GT(gas_above, 0.0);
+}
+
 /// A planar copper slab (2 cells wide) in z in [0.3, 0.5] of [0, 1], 100 rows, moving at u,
 /// void on both sides, free sides along z.
 std::string slab_deck(const std::string& mode, const std::string& package) {
