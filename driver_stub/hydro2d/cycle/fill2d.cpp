@@ -21,11 +21,34 @@ int last_holder(const std::vector<Region2d>& regions, double r, double z) {
   return owner;
 }
 
+/// Whether region g holds the whole rectangle (a box or a disk is convex: its four corners).
+bool holds_rectangle(const Region2d& g, double ra, double rb, double za, double zb) {
+  return region_holds(g, ra, za) && region_holds(g, rb, za) && region_holds(g, ra, zb) &&
+         region_holds(g, rb, zb);
+}
+
+/// The filled cell's rule: the whole cell to the last region holding its centre (or, with the
+/// centre on no region's edge, the largest share).
+void fill_by_centre(const std::vector<Region2d>& regions, double ra, double rb, double za,
+                    double zb, std::vector<double>& share) {
+  int owner = last_holder(regions, 0.5 * (ra + rb), 0.5 * (za + zb));
+  if (owner < 0)
+    owner = static_cast<int>(std::max_element(share.begin(), share.end()) - share.begin());
+  std::fill(share.begin(), share.end(), 0.0);
+  share[static_cast<std::size_t>(owner)] = 1.0;
+}
+
 }  // namespace
 
 double cell_fill(Geometry geometry, const std::vector<Region2d>& regions, double ra, double rb,
                  double za, double zb, std::vector<double>& share) {
   share.assign(regions.size(), 0.0);
+  // a cell inside one region has every sample held: filled, without sampling
+  for (const Region2d& g : regions)
+    if (holds_rectangle(g, ra, rb, za, zb)) {
+      fill_by_centre(regions, ra, rb, za, zb, share);
+      return 0.0;
+    }
   const double dr = (rb - ra) / kFillSamples, dz = (zb - za) / kFillSamples;
   double total = 0.0, empty = 0.0;
   for (int a = 0; a < kFillSamples; ++a) {
@@ -42,12 +65,8 @@ double cell_fill(Geometry geometry, const std::vector<Region2d>& regions, double
       }
     }
   }
-  if (empty == 0.0) {  // filled: the whole cell to the last region holding its centre
-    int owner = last_holder(regions, 0.5 * (ra + rb), 0.5 * (za + zb));
-    if (owner < 0)  // the centre on no region's edge but every sample held: the largest share
-      owner = static_cast<int>(std::max_element(share.begin(), share.end()) - share.begin());
-    std::fill(share.begin(), share.end(), 0.0);
-    share[static_cast<std::size_t>(owner)] = 1.0;
+  if (empty == 0.0) {
+    fill_by_centre(regions, ra, rb, za, zb, share);
     return 0.0;
   }
   for (double& s : share) s /= total;
