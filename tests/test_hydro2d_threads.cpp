@@ -1,7 +1,8 @@
 // Threads over blocks of rows in the 2D host: a run of two gases (a mixed interface, a free and
 // a transmissive side) on 1, 2 and 3 threads gives bit for bit the same state (every array
-// compared with memcmp), the step included; the VTK and cells CSV files it writes (formatted in
-// chunks on the threads) are the same bytes.
+// compared with memcmp), the step included, in Lagrangian and in Eulerian mode (the balance's
+// sums too); the VTK and cells CSV files it writes (formatted in chunks on the threads) are the
+// same bytes.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -28,6 +29,29 @@ ver::hydro2d::Host2d run(int threads) {
   return h;
 }
 
+/// The balance's sums and the remap's totals of two runs, bit for bit.
+void expect_same_sums(const ver::hydro2d::Host2d& one, const ver::hydro2d::Host2d& many,
+                      int threads) {
+  const auto& a = one.state.balance;
+  const auto& b = many.state.balance;
+  for (auto m : {&ver::hydro::Balance::mass_in, &ver::hydro::Balance::mass_out,
+                 &ver::hydro::Balance::mass_removed, &ver::hydro::Balance::energy_in,
+                 &ver::hydro::Balance::energy_out, &ver::hydro::Balance::energy_removed,
+                 &ver::hydro::Balance::boundary_work, &ver::hydro::Balance::remap_ke_loss,
+                 &ver::hydro::Balance::remap_ke_returned})
+    EXPECT_TRUE(t2::same_bits(std::vector<double>{a.*m}, std::vector<double>{b.*m}))
+        << threads << " threads: " << a.*m << " against " << b.*m;
+  const auto& ra = one.remap_totals;
+  const auto& rb = many.remap_totals;
+  EXPECT_EQ(ra.cuts, rb.cuts);
+  EXPECT_EQ(ra.first_order_faces, rb.first_order_faces);
+  EXPECT_EQ(ra.discards, rb.discards);
+  EXPECT_EQ(ra.discarded_mass, rb.discarded_mass);
+  EXPECT_EQ(ra.discarded_energy, rb.discarded_energy);
+  EXPECT_EQ(ra.most_negative_loss, rb.most_negative_loss);
+  EXPECT_EQ(one.state.counters.retries, many.state.counters.retries);
+}
+
 TEST(Hydro2dThreads, ResultsAreBitForBitThoseOfOneThread) {
   auto one = run(1);
   EXPECT_GT(one.state.cycle, 30);
@@ -37,18 +61,41 @@ TEST(Hydro2dThreads, ResultsAreBitForBitThoseOfOneThread) {
     const auto& b = many.state;
     EXPECT_EQ(a.cycle, b.cycle);
     EXPECT_EQ(a.dt_prev, b.dt_prev);
-    EXPECT_TRUE(t2::same_bits(a.r, b.r) && t2::same_bits(a.z, b.z) && t2::same_bits(a.ur, b.ur) &&
-                t2::same_bits(a.uz, b.uz) && t2::same_bits(a.q, b.q))
-        << threads << " threads";
-    for (std::size_t k = 0; k < a.mats.size(); ++k)
-      EXPECT_TRUE(t2::same_bits(a.mats[k].vol, b.mats[k].vol) &&
-                  t2::same_bits(a.mats[k].rho, b.mats[k].rho) &&
-                  t2::same_bits(a.mats[k].e, b.mats[k].e) &&
-                  t2::same_bits(a.mats[k].p, b.mats[k].p))
-          << threads << " threads, material " << k;
-    EXPECT_EQ(a.balance.boundary_work, b.balance.boundary_work);
+    EXPECT_TRUE(t2::same_state(a, b)) << threads << " threads";
+    expect_same_sums(one, many, threads);
   }
   EXPECT_THROW(ver::hydro2d::use_threads2d(one, 0), std::invalid_argument);
+}
+
+// Eulerian mode: the remap's loops (swept volumes, partition, fluxes, the cells' update with
+// its removals and discards, the momentum sweeps, the node masses, DeBar's return) run on the
+// threads too; the state and every sum of the balance are those of one thread. A transmissive
+// side lets mass and energy out, mf_min discards traces at the interface.
+ver::hydro2d::Host2d run_eulerian(int threads) {
+  auto s = t2::two_gases(13, 18);
+  s.control.eulerian = true;
+  s.control.mf_min = 1e-2;
+  s.sides[1] = Boundary2d::kTransmissive;
+  auto h = ver::hydro2d::make_host2d(s);
+  ver::hydro2d::use_threads2d(h, threads);
+  ver::hydro2d::advance2d(h, 0.12);
+  return h;
+}
+
+TEST(Hydro2dThreads, EulerianResultsAreBitForBitThoseOfOneThread) {
+  const auto one = run_eulerian(1);
+  EXPECT_GT(one.state.cycle, 20);
+  EXPECT_GT(one.remap_totals.cuts, 0);
+  EXPECT_GT(one.remap_totals.discards, 0);
+  EXPECT_GT(one.state.balance.mass_out, 0.0);
+  EXPECT_NE(one.state.balance.remap_ke_loss, 0.0);
+  EXPECT_NE(one.state.balance.energy_removed, 0.0);
+  for (int threads : {2, 3}) {
+    const auto many = run_eulerian(threads);
+    EXPECT_TRUE(t2::same_state(one.state, many.state)) << threads << " threads";
+    EXPECT_EQ(one.state.dt_prev, many.state.dt_prev);
+    expect_same_sums(one, many, threads);
+  }
 }
 
 std::string bytes(const std::filesystem::path& file) {

@@ -18,6 +18,7 @@
 #include "driver_stub/hydro2d/lagrangian/area_forces2d.hpp"
 #include "driver_stub/hydro2d/mesh/shape_integrals.hpp"
 #include "driver_stub/hydro2d/remap/remap2d.hpp"
+#include "driver_stub/hydro2d/remap/remap_work.hpp"
 
 namespace ver::hydro2d {
 
@@ -87,6 +88,7 @@ struct Host2d {
   // Eulerian mode: the remaps' statistics summed over the cycles (cuts, iterations, the most
   // negative node loss, the faces set to donor cell; a failure is never kept here)
   Remap2dReport remap_totals;
+  Remap2dWork remap_work;  // the remap's scratch, kept from one cycle to the next
   // the time of the materials' block calls: t(n+1) during a step (cycle2d.cpp), 0 at set-up (a
   // programmed burn's fraction F(t); the 1D host's Hydro::t_calls)
   double t_calls = 0.0;

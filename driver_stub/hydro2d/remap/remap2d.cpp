@@ -11,6 +11,12 @@ namespace ver::hydro2d {
 
 Remap2dReport remap2d(State2d& s, const std::vector<hydro::Material>& materials,
                       const Remap2dOptions& options) {
+  Remap2dWork w;
+  return remap2d(s, materials, options, w);
+}
+
+Remap2dReport remap2d(State2d& s, const std::vector<hydro::Material>& materials,
+                      const Remap2dOptions& options, Remap2dWork& w) {
   Remap2dReport report;
   for (const hydro::BoundarySide& side : options.edges) {
     if (side.kind != hydro::BoundaryKind::kInflow) continue;
@@ -22,9 +28,9 @@ Remap2dReport remap2d(State2d& s, const std::vector<hydro::Material>& materials,
       return report;
     }
   }
-  Remap2dWork w(s, materials);
-  swept_volumes(s, w);
-  begin_momentum(s, w);
+  w.prepare(s, materials);
+  swept_volumes(s, w, options.pool);
+  begin_momentum(s, w, options.pool);
   const RzMesh& m = s.mesh;
   // Strang-like alternation: r then z on even cycles, z then r on odd ones
   const bool r_first = s.cycle % 2 == 0;
@@ -34,16 +40,19 @@ Remap2dReport remap2d(State2d& s, const std::vector<hydro::Material>& materials,
     material_sweep(s, materials, axis, options, w, pass == 1);
     momentum_sweep(s, axis, options, w);
   }
-  report.most_negative_loss = return_kinetic_energy(s, w, options.debar, options.edges);
+  report.most_negative_loss =
+      return_kinetic_energy(s, w, options.debar, options.edges, options.pool);
   report.first_order_faces = w.first_order_faces;
   report.discards = w.discards.count;
   report.discarded_mass = w.discards.mass;
   report.discarded_energy = w.discards.energy;
-  for (int j = 0; j <= m.nz; ++j)
-    for (int i = 0; i <= m.nr; ++i) {
-      s.r[m.node(i, j)] = m.r[i];
-      s.z[m.node(i, j)] = m.z[j];
-    }
+  for_rows(options.pool, m.nz + 1, [&](int, int j0, int j1) {
+    for (int j = j0; j < j1; ++j)
+      for (int i = 0; i <= m.nr; ++i) {
+        s.r[m.node(i, j)] = m.r[i];
+        s.z[m.node(i, j)] = m.z[j];
+      }
+  });
   return report;
 }
 

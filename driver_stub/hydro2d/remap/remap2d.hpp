@@ -68,4 +68,11 @@ struct Remap2dReport {
 Remap2dReport remap2d(State2d& s, const std::vector<hydro::Material>& materials,
                       const Remap2dOptions& options);
 
+struct Remap2dWork;
+
+/// The same with the caller's scratch (remap_work.hpp), kept from one remap to the next (a
+/// host's: no allocation per cycle).
+Remap2dReport remap2d(State2d& s, const std::vector<hydro::Material>& materials,
+                      const Remap2dOptions& options, Remap2dWork& work);
+
 }  // namespace ver::hydro2d

@@ -22,7 +22,10 @@ namespace ver::hydro2d {
 /// counts the loss in s.balance.remap_ke_loss and, with `debar`, returns it to the cells
 /// (s.balance.remap_ke_returned); a node without mass cannot take its share, which is counted
 /// as removed energy. Returns the most negative loss of a node (0 if none), for the tests.
+/// The nodes and the cells run by rows on the pool when there is one (the sums added chunk by
+/// chunk in chunk order: the same on any thread count).
 double return_kinetic_energy(State2d& s, Remap2dWork& w, bool debar,
-                             const std::array<hydro::BoundarySide, 4>& edges);
+                             const std::array<hydro::BoundarySide, 4>& edges,
+                             hydro::BlockPool* pool = nullptr);
 
 }  // namespace ver::hydro2d

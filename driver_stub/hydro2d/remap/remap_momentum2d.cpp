@@ -53,50 +53,22 @@ double dual_weight(const RzMesh& m, const Axis& axis, int q, int line, int p, in
   return f == p ? corner_share(m, p, true) : corner_share(m, p, false);
 }
 
-}  // namespace
-
-double corner_share(const RzMesh& mesh, int i, bool right) {
-  if (mesh.geometry == Geometry::kPlanar) return 0.25;
-  const double ra = mesh.r[i], rb = mesh.r[i + 1];
-  const double rn = right ? rb : ra, ro = right ? ra : rb;
-  return (2.0 * rn + ro) / (6.0 * (ra + rb));
-}
-
-void remap_node_masses(const State2d& s, std::vector<double>& mass) {
-  const RzMesh& m = s.mesh;
-  std::fill(mass.begin(), mass.end(), 0.0);
-  for (int j = 0; j < m.nz; ++j)
-    for (int i = 0; i < m.nr; ++i) {
-      const int c = m.cell(i, j);
-      double cm = 0.0;
-      for (const auto& f : s.mats) cm += f.mass[c];
-      const double left = cm * corner_share(m, i, false), right = cm * corner_share(m, i, true);
-      mass[m.node(i, j)] += left;
-      mass[m.node(i + 1, j)] += right;
-      mass[m.node(i, j + 1)] += left;
-      mass[m.node(i + 1, j + 1)] += right;
-    }
-}
-
-void begin_momentum(const State2d& s, Remap2dWork& w) {
-  remap_node_masses(s, w.node_mass);
-  for (int n = 0; n < s.mesh.nodes(); ++n) {
-    const double M = w.node_mass[n];
-    w.pr[n] = M * s.ur[n];
-    w.pz[n] = M * s.uz[n];
-    w.node_ke[n] = 0.5 * M * (s.ur[n] * s.ur[n] + s.uz[n] * s.uz[n]);
-  }
-}
-
-void momentum_sweep(State2d& s, const Axis& axis, const Remap2dOptions& options, Remap2dWork& w) {
+/// Moves the momentum and kinetic energy along node lines [q0, q1) of the sweep (each line
+/// writes its own nodes' sums only); what enters and leaves through the edges and the faces
+/// set to donor cell are counted in `sums`.
+void momentum_lines(const State2d& s, const Axis& axis, const Remap2dOptions& options,
+                    Remap2dWork& w, int q0, int q1, ChunkSums2d& sums) {
   const bool second_order = options.momentum_second_order;
   const RzMesh& m = s.mesh;
   const int n = axis.length(), lines = axis.lines();
   const std::vector<double>& dv = axis.along_r ? w.dv_r : w.dv_z;
   const std::vector<double>& M = w.node_mass;
-  std::vector<double>&phi = w.line_phi, &vr = w.line_ur, &vz = w.line_uz;
-  std::vector<char>& first = w.line_first;
-  for (int q = 0; q <= lines; ++q) {  // node line q touches cell lines q - 1 and q
+  // one node line's dual faces: the mass through each, the velocity it carries, and whether
+  // that is the donor's
+  const auto faces_per_line = static_cast<std::size_t>(n + 1);
+  std::vector<double> phi(faces_per_line), vr(faces_per_line), vz(faces_per_line);
+  std::vector<char> first(faces_per_line);
+  for (int q = q0; q < q1; ++q) {  // node line q touches cell lines q - 1 and q
     // the mass through the dual face p (between nodes p and p + 1) and the velocity it
     // carries; the mesh's edges: half of the two edge faces' mass (towards +), the edge
     // node's velocity
@@ -169,7 +141,7 @@ void momentum_sweep(State2d& s, const Axis& axis, const Remap2dOptions& options,
           vz[f] = s.uz[d];
           first[f] = 1;
           changed = true;
-          ++w.first_order_faces;
+          ++sums.first_order_faces;
         }
       }
       if (!changed) break;
@@ -195,19 +167,85 @@ void momentum_sweep(State2d& s, const Axis& axis, const Remap2dOptions& options,
       w.pz[a] += f * uz;
       if (f > 0.0) {
         w.node_ke[a] += ke;
-        s.balance.energy_in += ke;
+        sums.energy_in += ke;
       } else {
         w.node_ke[a] -= ke;
-        s.balance.energy_out += ke;
+        sums.energy_out += ke;
       }
     }
   }
-  remap_node_masses(s, w.node_mass);
-  for (int k = 0; k < m.nodes(); ++k) {
-    const double mass = w.node_mass[k];
-    s.ur[k] = mass > 0.0 ? w.pr[k] / mass : 0.0;
-    s.uz[k] = mass > 0.0 ? w.pz[k] / mass : 0.0;
+}
+
+}  // namespace
+
+double corner_share(const RzMesh& mesh, int i, bool right) {
+  if (mesh.geometry == Geometry::kPlanar) return 0.25;
+  const double ra = mesh.r[i], rb = mesh.r[i + 1];
+  const double rn = right ? rb : ra, ro = right ? ra : rb;
+  return (2.0 * rn + ro) / (6.0 * (ra + rb));
+}
+
+void remap_node_mass_rows(const State2d& s, int j0, int j1, double* mass) {
+  const RzMesh& m = s.mesh;
+  // the cells (i - 1, j - 1), (i, j - 1), (i - 1, j), (i, j) in cell order and the node's
+  // corner in each (right, left, right, left): the sum of a scatter over the cells in cell
+  // order, bit for bit
+  static constexpr int kDi[4] = {-1, 0, -1, 0}, kDj[4] = {-1, -1, 0, 0};
+  for (int j = j0; j < j1; ++j)
+    for (int i = 0; i <= m.nr; ++i) {
+      double sum = 0.0;
+      for (int q = 0; q < 4; ++q) {
+        const int ci = i + kDi[q], cj = j + kDj[q];
+        if (ci < 0 || ci >= m.nr || cj < 0 || cj >= m.nz) continue;
+        const int c = m.cell(ci, cj);
+        double cm = 0.0;
+        for (const auto& f : s.mats) cm += f.mass[c];
+        sum += cm * corner_share(m, ci, kDi[q] < 0);
+      }
+      mass[m.node(i, j)] = sum;
+    }
+}
+
+void remap_node_masses(const State2d& s, std::vector<double>& mass, hydro::BlockPool* pool) {
+  mass.resize(static_cast<std::size_t>(s.mesh.nodes()));
+  for_rows(pool, s.mesh.nz + 1,
+           [&](int, int j0, int j1) { remap_node_mass_rows(s, j0, j1, mass.data()); });
+}
+
+void begin_momentum(const State2d& s, Remap2dWork& w, hydro::BlockPool* pool) {
+  const RzMesh& m = s.mesh;
+  remap_node_masses(s, w.node_mass, pool);
+  for_rows(pool, m.nz + 1, [&](int, int j0, int j1) {
+    for (int n = m.node(0, j0); n < m.node(0, j1); ++n) {
+      const double M = w.node_mass[n];
+      w.pr[n] = M * s.ur[n];
+      w.pz[n] = M * s.uz[n];
+      w.node_ke[n] = 0.5 * M * (s.ur[n] * s.ur[n] + s.uz[n] * s.uz[n]);
+    }
+  });
+}
+
+void momentum_sweep(State2d& s, const Axis& axis, const Remap2dOptions& options, Remap2dWork& w) {
+  const RzMesh& m = s.mesh;
+  // the node lines run on the pool, in chunks summed in chunk order
+  const int node_lines = axis.lines() + 1;
+  std::vector<ChunkSums2d>& parts = w.chunk_sums(line_chunks(node_lines));
+  for_line_chunks(options.pool, node_lines, [&](int chunk, int q0, int q1) {
+    momentum_lines(s, axis, options, w, q0, q1, parts[chunk]);
+  });
+  for (const ChunkSums2d& part : parts) {
+    w.first_order_faces += part.first_order_faces;
+    s.balance.energy_in += part.energy_in;
+    s.balance.energy_out += part.energy_out;
   }
+  remap_node_masses(s, w.node_mass, options.pool);
+  for_rows(options.pool, m.nz + 1, [&](int, int j0, int j1) {
+    for (int k = m.node(0, j0); k < m.node(0, j1); ++k) {
+      const double mass = w.node_mass[k];
+      s.ur[k] = mass > 0.0 ? w.pr[k] / mass : 0.0;
+      s.uz[k] = mass > 0.0 ? w.pz[k] / mass : 0.0;
+    }
+  });
 }
 
 }  // namespace ver::hydro2d

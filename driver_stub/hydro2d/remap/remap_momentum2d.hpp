@@ -20,11 +20,17 @@ namespace ver::hydro2d {
 /// gets (the Lagrangian step's corner weights).
 double corner_share(const RzMesh& mesh, int i, bool right);
 
-/// The node masses of the current cell masses (their corner shares).
-void remap_node_masses(const State2d& s, std::vector<double>& mass);
+/// The node masses of node rows [j0, j1) from the current cell masses (their corner shares),
+/// each node's gathered from its up to four cells in cell order.
+void remap_node_mass_rows(const State2d& s, int j0, int j1, double* mass);
+
+/// The node masses of the current cell masses (their corner shares), by node rows on the pool
+/// when there is one (the same sums on any thread count).
+void remap_node_masses(const State2d& s, std::vector<double>& mass,
+                       hydro::BlockPool* pool = nullptr);
 
 /// Before the sweeps: the Lagrangian node masses, momenta and kinetic energies 0.5 M u^2.
-void begin_momentum(const State2d& s, Remap2dWork& w);
+void begin_momentum(const State2d& s, Remap2dWork& w, hydro::BlockPool* pool = nullptr);
 
 /// After a sweep's material fluxes (w.face_mass): moves momentum and the kinetic energy the
 /// fluxes carry (0.5 Phi u_face^2) between the nodes, counts what enters (an inflow's

@@ -7,27 +7,44 @@
 namespace ver::hydro2d {
 
 Remap2dWork::Remap2dWork(const State2d& s, const std::vector<hydro::Material>& materials) {
+  prepare(s, materials);
+}
+
+namespace {
+
+/// a sized n (zeroed when it had another size; left as it is otherwise)
+template <class T>
+void fit(std::vector<T>& a, std::size_t n) {
+  if (a.size() != n) a.assign(n, T{});
+}
+
+}  // namespace
+
+void Remap2dWork::prepare(const State2d& s, const std::vector<hydro::Material>& materials) {
   const RzMesh& m = s.mesh;
   const auto cells = static_cast<std::size_t>(m.cells());
   const auto faces = static_cast<std::size_t>(std::max((m.nr + 1) * m.nz, m.nr * (m.nz + 1)));
-  dv_r.assign(static_cast<std::size_t>((m.nr + 1) * m.nz), 0.0);
-  dv_z.assign(static_cast<std::size_t>(m.nr * (m.nz + 1)), 0.0);
-  v_cur.assign(cells, 0.0);
-  face_mass.assign(faces, 0.0);
-  for (auto* a : {&node_mass, &pr, &pz, &node_ke})
-    a->assign(static_cast<std::size_t>(m.nodes()), 0.0);
-  const auto longest = static_cast<std::size_t>(std::max(m.nr, m.nz) + 1);
-  for (auto* a : {&line_phi, &line_ur, &line_uz}) a->assign(longest, 0.0);
-  line_first.assign(longest, 0);
+  fit(dv_r, static_cast<std::size_t>((m.nr + 1) * m.nz));
+  fit(dv_z, static_cast<std::size_t>(m.nr * (m.nz + 1)));
+  fit(v_cur, cells);
+  fit(face_mass, faces);
+  for (auto* a : {&node_mass, &pr, &pz, &node_ke}) fit(*a, static_cast<std::size_t>(m.nodes()));
+  first_order_faces = 0;
+  discards = DiscardSums{};
   mats.resize(materials.size());
   for (std::size_t k = 0; k < materials.size(); ++k) {
     const auto nx = static_cast<std::size_t>(materials[k].nxv());
     MaterialSums& w = mats[k];
-    w.face_vol.assign(faces, 0.0);
-    for (auto* a : {&w.vol, &w.mass, &w.e}) a->assign(cells, 0.0);
-    w.s.assign(6 * cells, 0.0);
-    w.xv.assign(nx * cells, 0.0);
+    fit(w.face_vol, faces);
+    for (auto* a : {&w.vol, &w.mass, &w.e}) fit(*a, cells);
+    fit(w.s, 6 * cells);
+    fit(w.xv, nx * cells);
   }
+}
+
+std::vector<ChunkSums2d>& Remap2dWork::chunk_sums(int n) {
+  chunks.assign(static_cast<std::size_t>(n), ChunkSums2d{});
+  return chunks;
 }
 
 bool face_shift(const RzMesh& mesh, const Axis& axis, int line, int p, double dv, double& w) {

@@ -46,6 +46,25 @@ void for_line_chunks(hydro::BlockPool* pool, int lines, const Job& job) {
   }
 }
 
+/// Runs job(chunk, first_row, end_row) for every chunk of kLinesPerChunk of `rows` rows of
+/// cells or nodes (rows along r: the remap's per-cell and per-node loops outside the sweeps'
+/// lines), on the pool when there is one.
+template <class Job>
+void for_rows(hydro::BlockPool* pool, int rows, const Job& job) {
+  for_line_chunks(pool, rows, job);
+}
+
+/// What the cells or nodes of one chunk add to the balance and the remap's counters: each
+/// chunk sums into its own, and the chunks are added in chunk order (the same sums on any
+/// thread count).
+struct ChunkSums2d {
+  double mass_removed = 0.0, energy_removed = 0.0;
+  double mass_in = 0.0, energy_in = 0.0, mass_out = 0.0, energy_out = 0.0;
+  double ke_loss = 0.0, ke_returned = 0.0, most_negative = 0.0;
+  long first_order_faces = 0;
+  DiscardSums discards;
+};
+
 /// One material's sums of a sweep.
 struct MaterialSums {
   std::vector<double> face_vol;             // signed volume flux per face (towards +r or +z), cm3
@@ -59,11 +78,16 @@ struct Remap2dWork {
   std::vector<MaterialSums> mats;
   // the node momentum (remap_momentum2d.hpp): masses, momenta and the kinetic-energy sums
   std::vector<double> node_mass, pr, pz, node_ke;
-  std::vector<double> line_phi, line_ur, line_uz;  // per dual face of one node line
-  std::vector<char> line_first;                    // the face carries the donor's velocity
-  long first_order_faces = 0;                      // faces the safeguard set to donor cell
-  DiscardSums discards;                            // the last sweep's (trace_discard.hpp)
+  long first_order_faces = 0;       // faces the safeguard set to donor cell
+  DiscardSums discards;             // the last sweep's (trace_discard.hpp)
+  std::vector<ChunkSums2d> chunks;  // one per chunk of a loop
+  Remap2dWork() = default;
   Remap2dWork(const State2d& s, const std::vector<hydro::Material>& materials);
+  /// Sizes the arrays for s and materials (kept when they fit: a host reuses one work across
+  /// its remaps; every array is written before it is read) and zeroes the counters.
+  void prepare(const State2d& s, const std::vector<hydro::Material>& materials);
+  /// `n` zeroed chunk sums.
+  std::vector<ChunkSums2d>& chunk_sums(int n);
 };
 
 /// The shift of face p of a line along the sweep's coordinate that sweeps the volume dv

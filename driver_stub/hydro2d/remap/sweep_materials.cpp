@@ -80,10 +80,11 @@ struct EdgeSums {
   double mass_in = 0.0, energy_in = 0.0, mass_out = 0.0, energy_out = 0.0;
 };
 
-void fluxes(State2d& s, int k_mat, const hydro::Material& mat, hydro::MaterialField& f,
-            MaterialSums& w_k, const Axis& axis, const Remap2dOptions& options, Remap2dWork& w) {
-  const int nx = mat.nxv(), n = axis.length();
-  for (int c = 0; c < s.mesh.cells(); ++c) {
+/// The extensive sums of cells [c0, c1) before the sweep's fluxes.
+void load_sums(const hydro::Material& mat, const hydro::MaterialField& f, MaterialSums& w_k, int c0,
+               int c1) {
+  const int nx = mat.nxv();
+  for (int c = c0; c < c1; ++c) {
     w_k.vol[c] = f.vol[c];
     w_k.mass[c] = f.mass[c];
     w_k.e[c] = f.mass[c] * f.e[c];
@@ -94,6 +95,13 @@ void fluxes(State2d& s, int k_mat, const hydro::Material& mat, hydro::MaterialFi
       w_k.xv[at] = weight * f.xv[at];
     }
   }
+}
+
+void fluxes(State2d& s, int k_mat, const hydro::Material& mat, hydro::MaterialField& f,
+            MaterialSums& w_k, const Axis& axis, const Remap2dOptions& options, Remap2dWork& w) {
+  const int nx = mat.nxv(), n = axis.length(), nr = s.mesh.nr;
+  for_rows(options.pool, s.mesh.nz,
+           [&](int, int j0, int j1) { load_sums(mat, f, w_k, j0 * nr, j1 * nr); });
   // every line moves its own cells' sums through its own faces: the lines run on the pool
   std::vector<EdgeSums> edges(static_cast<std::size_t>(line_chunks(axis.lines())));
   for_line_chunks(options.pool, axis.lines(), [&](int chunk, int l0, int l1) {
@@ -142,17 +150,16 @@ void fluxes(State2d& s, int k_mat, const hydro::Material& mat, hydro::MaterialFi
   }
 }
 
-}  // namespace
-
-void material_sweep(State2d& s, const std::vector<hydro::Material>& materials, const Axis& axis,
-                    const Remap2dOptions& options, Remap2dWork& w, bool last) {
+/// The new state of the cells of lines [l0, l1) from the sweep's sums; what they remove and
+/// discard is added to `sums`.
+void update_lines(State2d& s, const std::vector<hydro::Material>& materials, const Axis& axis,
+                  const Remap2dOptions& options, Remap2dWork& w, bool last, int l0, int l1,
+                  ChunkSums2d& sums) {
   const double vf_min = options.vf_min;
   const RzMesh& m = s.mesh;
   const int nm = static_cast<int>(materials.size());
-  std::fill(w.face_mass.begin(), w.face_mass.end(), 0.0);
-  for (int k = 0; k < nm; ++k) fluxes(s, k, materials[k], s.mats[k], w.mats[k], axis, options, w);
   const std::vector<double>& dv = axis.along_r ? w.dv_r : w.dv_z;
-  for (int line = 0; line < axis.lines(); ++line)
+  for (int line = l0; line < l1; ++line)
     for (int p = 0; p < axis.length(); ++p) {
       const int c = axis.cell(line, p);
       const int i = axis.along_r ? p : line, j = axis.along_r ? line : p;
@@ -168,8 +175,8 @@ void material_sweep(State2d& s, const std::vector<hydro::Material>& materials, c
           continue;
         }
         if (a.mass[c] != 0.0 || a.vol[c] != 0.0) {  // a sliver: removed, counted
-          s.balance.mass_removed += a.mass[c];
-          s.balance.energy_removed += a.e[c];
+          sums.mass_removed += a.mass[c];
+          sums.energy_removed += a.e[c];
         }
         a.vol[c] = 0.0;
         a.mass[c] = 0.0;
@@ -204,8 +211,31 @@ void material_sweep(State2d& s, const std::vector<hydro::Material>& materials, c
         f.rho[c] = mass / f.vol[c];
         f.e[c] = a.e[c] / mass;
       }
-      if (last && options.mf_min > 0.0) discard_traces(s, materials, c, options.mf_min, w.discards);
+      if (last && options.mf_min > 0.0)
+        discard_traces(s, materials, c, options.mf_min, sums.discards);
     }
+}
+
+}  // namespace
+
+void material_sweep(State2d& s, const std::vector<hydro::Material>& materials, const Axis& axis,
+                    const Remap2dOptions& options, Remap2dWork& w, bool last) {
+  const int nm = static_cast<int>(materials.size());
+  std::fill(w.face_mass.begin(), w.face_mass.end(), 0.0);
+  for (int k = 0; k < nm; ++k) fluxes(s, k, materials[k], s.mats[k], w.mats[k], axis, options, w);
+  // every cell from its own sums: the lines run on the pool, each chunk summing what it
+  // removes and discards, added in chunk order
+  std::vector<ChunkSums2d>& parts = w.chunk_sums(line_chunks(axis.lines()));
+  for_line_chunks(options.pool, axis.lines(), [&](int chunk, int l0, int l1) {
+    update_lines(s, materials, axis, options, w, last, l0, l1, parts[chunk]);
+  });
+  for (const ChunkSums2d& part : parts) {
+    s.balance.mass_removed += part.mass_removed;
+    s.balance.energy_removed += part.energy_removed;
+    w.discards.count += part.discards.count;
+    w.discards.mass += part.discards.mass;
+    w.discards.energy += part.discards.energy;
+  }
 }
 
 }  // namespace ver::hydro2d

@@ -29,26 +29,33 @@ double moved_cell_volume(const State2d& s, int i, int j) {
                      at(i, j + 1));
 }
 
-void swept_volumes(const State2d& s, Remap2dWork& w) {
+void swept_volumes(const State2d& s, Remap2dWork& w, hydro::BlockPool* pool) {
   const RzMesh& m = s.mesh;
   auto moved = [&](int a, int b) {
     const int n = m.node(a, b);
     return Point{s.r[n], s.z[n]};
   };
-  for (int j = 0; j < m.nz; ++j)
-    for (int i = 0; i <= m.nr; ++i)
-      w.dv_r[j * (m.nr + 1) + i] =
-          quad_volume(m.geometry, m.r[i], m.z[j], Point{m.r[i], m.z[j]}, moved(i, j),
-                      moved(i, j + 1), Point{m.r[i], m.z[j + 1]});
-  for (int j = 0; j <= m.nz; ++j)
-    for (int i = 0; i < m.nr; ++i)
-      w.dv_z[j * m.nr + i] = quad_volume(m.geometry, m.r[i], m.z[j], Point{m.r[i], m.z[j]},
-                                         Point{m.r[i + 1], m.z[j]}, moved(i + 1, j), moved(i, j));
-  for (int j = 0; j < m.nz; ++j)
-    for (int i = 0; i < m.nr; ++i)
-      w.v_cur[m.cell(i, j)] = m.cell_volume(i, j) + w.dv_r[j * (m.nr + 1) + i + 1] -
-                              w.dv_r[j * (m.nr + 1) + i] + w.dv_z[(j + 1) * m.nr + i] -
-                              w.dv_z[j * m.nr + i];
+  // every face and cell from its own nodes: the rows run on the pool
+  for_rows(pool, m.nz, [&](int, int j0, int j1) {
+    for (int j = j0; j < j1; ++j)
+      for (int i = 0; i <= m.nr; ++i)
+        w.dv_r[j * (m.nr + 1) + i] =
+            quad_volume(m.geometry, m.r[i], m.z[j], Point{m.r[i], m.z[j]}, moved(i, j),
+                        moved(i, j + 1), Point{m.r[i], m.z[j + 1]});
+  });
+  for_rows(pool, m.nz + 1, [&](int, int j0, int j1) {
+    for (int j = j0; j < j1; ++j)
+      for (int i = 0; i < m.nr; ++i)
+        w.dv_z[j * m.nr + i] = quad_volume(m.geometry, m.r[i], m.z[j], Point{m.r[i], m.z[j]},
+                                           Point{m.r[i + 1], m.z[j]}, moved(i + 1, j), moved(i, j));
+  });
+  for_rows(pool, m.nz, [&](int, int j0, int j1) {
+    for (int j = j0; j < j1; ++j)
+      for (int i = 0; i < m.nr; ++i)
+        w.v_cur[m.cell(i, j)] = m.cell_volume(i, j) + w.dv_r[j * (m.nr + 1) + i + 1] -
+                                w.dv_r[j * (m.nr + 1) + i] + w.dv_z[(j + 1) * m.nr + i] -
+                                w.dv_z[j * m.nr + i];
+  });
 }
 
 }  // namespace ver::hydro2d

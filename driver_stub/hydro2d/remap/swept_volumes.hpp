@@ -9,8 +9,9 @@
 
 namespace ver::hydro2d {
 
-/// Fills w.dv_r, w.dv_z and w.v_cur (the moved cells' volumes by the identity above).
-void swept_volumes(const State2d& s, Remap2dWork& w);
+/// Fills w.dv_r, w.dv_z and w.v_cur (the moved cells' volumes by the identity above), on the
+/// pool's threads by rows when there is one (each value from its own nodes).
+void swept_volumes(const State2d& s, Remap2dWork& w, hydro::BlockPool* pool = nullptr);
 
 /// The volume of the moved quadrilateral of cell (i, j).
 double moved_cell_volume(const State2d& s, int i, int j);
