@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # The 2D host on 1 and 2 threads (issue 17's goal: a run of about 1e5 cells at least 1.7 times
 # faster on 2 threads, bit for bit): the deck of two ideal gases in r-z of `ver run`'s test
-# (data/decks2d/two_gases2d.in) on NR x NZ cells (default 316 x 316 = 99856), runs `ver run` on it with --threads 1 and --threads 2 (each
-# REPEAT times, the fastest kept), prints the wall times, the ratio and the parts of
-# timing.json, and checks that the two runs' last VTK files are byte for byte the same.
-# Run it on a quiet machine: the figures of a loaded one are not a speed-up.
+# (data/decks2d/two_gases2d.in) on NR x NZ cells (default 316 x 316 = 99856), in Lagrangian and
+# in Eulerian mode (--mode both, the default) or one of them; runs `ver run` on it with
+# --threads 1 and --threads 2 (each REPEAT times, the fastest kept), prints the wall times, the
+# ratio and the parts of timing.json, and checks that the two runs' last VTK files are byte for
+# byte the same (exit code 1 otherwise). Run it on a quiet machine: the figures of a loaded one
+# are not a speed-up.
 #
-#   tools/bench2d_threads.sh [--mode lagrangian|eulerian] [--cells NR,NZ] [--tstop S]
+#   tools/bench2d_threads.sh [--mode lagrangian|eulerian|both] [--cells NR,NZ] [--tstop S]
 #                            [--repeat N] [--ver build/release/ver] [--out DIR]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-mode=lagrangian cells=316,316 tstop=1.0e-7 repeat=1 ver="$here/build/release/ver"
+mode=both cells=316,316 tstop=1.0e-7 repeat=1 ver="$here/build/release/ver"
 out="$here/out/bench2d_threads"
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -24,30 +26,39 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 [[ -x "$ver" ]] || { echo "bench2d_threads.sh: $ver is not an executable (build first)" >&2; exit 2; }
-mkdir -p "$out"
-deck="$out/gases2d.in"
-# the test deck of `ver run` (data/decks2d/two_gases2d.in) without its tracers and dumps, in
-# the mode asked, to tstop
-sed -e "s/tstop = [^ ]*/tstop = $tstop/" -e "s/edit = [^ ]*//" -e "s/progress = 1/progress = 1000000000/" \
-  -e "s/^control$/control\n  mode = $mode/" -e '/^tracer$/,/^endtracer$/d' -e '/^edit$/,/^endedit$/d' \
-  "$here/data/decks2d/two_gases2d.in" > "$deck"
+case "$mode" in
+  both) modes="lagrangian eulerian" ;;
+  lagrangian | eulerian) modes=$mode ;;
+  *) echo "bench2d_threads.sh: --mode is lagrangian, eulerian or both, not $mode" >&2; exit 2 ;;
+esac
 py=/usr/bin/python3
-best() {  # best wall time of REPEAT runs on $1 threads into $out/t$1
-  local threads=$1 b=""
-  for ((k = 0; k < repeat; ++k)); do
-    "$ver" run "$deck" --out "$out/t$threads" --force --quiet --cells "$cells" --threads "$threads"
-    local w
-    w=$("$py" -c "import json,sys; print(json.load(open(sys.argv[1]))['wall_seconds'])" \
-      "$out/t$threads/timing.json")
-    if [[ -z "$b" ]] || "$py" -c "import sys; sys.exit(0 if $w < $b else 1)"; then b=$w; fi
-  done
-  echo "$b"
-}
-echo "load before: $(uptime)"
-t1=$(best 1)
-t2=$(best 2)
-echo "load after:  $(uptime)"
-"$py" - "$out" "$t1" "$t2" <<'PY'
+status=0
+for m in $modes; do
+  dir="$out/$m"
+  mkdir -p "$dir"
+  deck="$dir/gases2d.in"
+  # the test deck of `ver run` (data/decks2d/two_gases2d.in) without its tracers and dumps, in
+  # the mode asked, to tstop
+  sed -e "s/tstop = [^ ]*/tstop = $tstop/" -e "s/edit = [^ ]*//" -e "s/progress = 1/progress = 1000000000/" \
+    -e "s/^control$/control\n  mode = $m/" -e '/^tracer$/,/^endtracer$/d' -e '/^edit$/,/^endedit$/d' \
+    "$here/data/decks2d/two_gases2d.in" > "$deck"
+  best() {  # best wall time of REPEAT runs on $1 threads into $dir/t$1
+    local threads=$1 b=""
+    for ((k = 0; k < repeat; ++k)); do
+      "$ver" run "$deck" --out "$dir/t$threads" --force --quiet --cells "$cells" --threads "$threads"
+      local w
+      w=$("$py" -c "import json,sys; print(json.load(open(sys.argv[1]))['wall_seconds'])" \
+        "$dir/t$threads/timing.json")
+      if [[ -z "$b" ]] || "$py" -c "import sys; sys.exit(0 if $w < $b else 1)"; then b=$w; fi
+    done
+    echo "$b"
+  }
+  echo "== $m"
+  echo "load before: $(uptime)"
+  t1=$(best 1)
+  t2=$(best 2)
+  echo "load after:  $(uptime)"
+  "$py" - "$dir" "$t1" "$t2" <<'PY' || status=1
 import json, os, sys
 out, t1, t2 = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
 cycle = {}
@@ -65,3 +76,5 @@ same = open(os.path.join(out, "t1", last), "rb").read() == open(os.path.join(out
 print(f"{last} of 1 and 2 threads: {'the same bytes' if same else 'DIFFERENT'}")
 sys.exit(0 if same else 1)
 PY
+done
+exit $status

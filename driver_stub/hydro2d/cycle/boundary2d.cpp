@@ -36,14 +36,21 @@ void edge_force(Work2d& w, const State2d& s, int p, int q, double p_ext, double 
   }
 }
 
+/// Runs f(n) for the nodes on the mesh's edges, in increasing node order (the only nodes
+/// edge_force writes: the other nodes' exterior forces stay at the set-up's zeros).
+template <class F>
+void for_edge_nodes(const RzMesh& m, const F& f) {
+  for (int j = 0; j <= m.nz; ++j) {
+    const bool whole = j == 0 || j == m.nz;
+    for (int i = 0; i <= m.nr; i += (whole || i == m.nr) ? 1 : m.nr) f(m.node(i, j));
+  }
+}
+
 void exterior_forces(Host2d& h) {
   Work2d& w = h.work;
   const State2d& s = h.state;
   const RzMesh& m = s.mesh;
-  std::fill(w.ext_r.begin(), w.ext_r.end(), 0.0);
-  std::fill(w.ext_z.begin(), w.ext_z.end(), 0.0);
-  std::fill(w.imp_r.begin(), w.imp_r.end(), 0.0);
-  std::fill(w.imp_z.begin(), w.imp_z.end(), 0.0);
+  for_edge_nodes(m, [&](int n) { w.ext_r[n] = w.ext_z[n] = w.imp_r[n] = w.imp_z[n] = 0.0; });
   const int nr = m.nr, nz = m.nz;
   // transmissive: the cell's impedance; inflow: the inflow state's (work.z_side)
   const auto exterior = [&](Side side) {
@@ -97,7 +104,7 @@ double update_velocities(Host2d& h, double dt) {
   Work2d& w = h.work;
   State2d& s = h.state;
   exterior_forces(h);
-  const int nn = s.mesh.nodes(), per_row = s.mesh.nr + 1;
+  const int per_row = s.mesh.nr + 1;
   for_row_chunks(h, s.mesh.nz + 1, [&](int, int j0, int j1) {
     for (int n = j0 * per_row; n < j1 * per_row; ++n) {
       const double m = w.node_mass[n];
@@ -112,12 +119,12 @@ double update_velocities(Host2d& h, double dt) {
     }
   });
   constrain_velocities(h.setup, s.mesh, s.ur.data(), s.uz.data());
-  double work = 0.0;
-  for (int n = 0; n < nn; ++n) {
-    if (w.ext_r[n] == 0.0 && w.ext_z[n] == 0.0 && w.imp_r[n] == 0.0 && w.imp_z[n] == 0.0) continue;
+  double work = 0.0;  // the edge nodes in node order: the sum over every node's, bit for bit
+  for_edge_nodes(s.mesh, [&](int n) {
+    if (w.ext_r[n] == 0.0 && w.ext_z[n] == 0.0 && w.imp_r[n] == 0.0 && w.imp_z[n] == 0.0) return;
     const double mr = 0.5 * (w.ur0[n] + s.ur[n]), mz = 0.5 * (w.uz0[n] + s.uz[n]);
     work += dt * ((w.ext_r[n] - w.imp_r[n] * mr) * mr + (w.ext_z[n] - w.imp_z[n] * mz) * mz);
-  }
+  });
   return work;
 }
 

@@ -7,31 +7,14 @@
 #include <vector>
 
 #include "driver_stub/hydro2d/cycle/lagrange2d.hpp"
+#include "driver_stub/hydro2d/cycle/state_check2d.hpp"
+#include "driver_stub/hydro2d/cycle/state_copy2d.hpp"
 #include "driver_stub/hydro2d/cycle/thermo2d.hpp"
 #include "driver_stub/hydro2d/remap/remap2d.hpp"
 
 namespace ver::hydro2d {
 
 namespace {
-
-Failure2d check_state(const Host2d& h) {
-  const State2d& s = h.state;
-  for (int k = 0; k < h.nmat(); ++k) {
-    const hydro::MaterialField& f = s.mats[k];
-    for (int c = 0; c < s.mesh.cells(); ++c) {
-      if (!f.present(c)) continue;
-      if (!(std::isfinite(f.rho[c]) && std::isfinite(f.e[c]) && std::isfinite(f.p[c]) &&
-            std::isfinite(f.T[c]))) {
-        return hydro::failure_at(k, c, "a non-finite value in the state");
-      }
-    }
-  }
-  for (std::size_t n = 0; n < s.ur.size(); ++n)
-    if (!(std::isfinite(s.ur[n]) && std::isfinite(s.uz[n]))) {
-      return hydro::failure_at(-1, -1, fmt::format("a non-finite velocity at node {}", n));
-    }
-  return {};
-}
 
 /// The remap's exterior of each edge from the side's boundary condition: the axis sweeps
 /// nothing (its nodes stay on it), a wall's normal velocity is 0 (nothing crosses it either),
@@ -91,14 +74,14 @@ Failure2d attempt(Host2d& h, double dt, Remap2dReport& remap) {
   }
   if (h.setup.control.eulerian) {
     const hydro::ScopedClock clock(h.clocks.remap, cells);
-    remap = remap2d(h.state, h.materials, remap_options(h));
+    remap = remap2d(h.state, h.materials, remap_options(h), h.remap_work);
     if (remap.failure.failed) return remap.failure;
   }
   {
     const hydro::ScopedClock clock(h.clocks.thermo, cells);
     if (Failure2d f = finish_thermo2d(h); f.failed) return f;
   }
-  return check_state(h);
+  return check_state2d(h);
 }
 
 }  // namespace
@@ -109,7 +92,7 @@ CycleReport2d run_cycle2d(Host2d& h, double t_target) {
     const hydro::ScopedClock clock(h.clocks.timestep, h.state.mesh.cells());
     report.step = choose_dt2d(h, t_target);
   }
-  h.snapshot = h.state;
+  copy_state2d(h.snapshot, h.state, h.pool.get());
   double dt = report.step.dt;
   Failure2d fail;
   Remap2dReport remap;
@@ -119,7 +102,7 @@ CycleReport2d run_cycle2d(Host2d& h, double t_target) {
     fail = attempt(h, dt, remap);
     if (!fail.failed) break;
     const long retries = h.state.counters.retries + 1;
-    h.state = h.snapshot;
+    copy_state2d(h.state, h.snapshot, h.pool.get());
     h.state.counters.retries = retries;
     dt *= 0.25;
   }

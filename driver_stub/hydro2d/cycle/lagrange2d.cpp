@@ -13,6 +13,7 @@
 #include "driver_stub/hydro2d/cycle/node_mass2d.hpp"
 #include "driver_stub/hydro2d/cycle/rows2d.hpp"
 #include "driver_stub/hydro2d/cycle/runs2d.hpp"
+#include "driver_stub/hydro2d/cycle/state_copy2d.hpp"
 #include "driver_stub/hydro2d/cycle/thermo2d.hpp"
 #include "driver_stub/hydro2d/lagrangian/area_forces2d.hpp"
 #include "driver_stub/hydro2d/mesh/volume_gradient.hpp"
@@ -160,12 +161,13 @@ Failure2d lagrange_step(Host2d& h, double dt) {
   Work2d& w = h.work;
   const RzMesh& mesh = s.mesh;
   const int nn = mesh.nodes();
-  w.r0 = s.r;
-  w.z0 = s.z;
-  w.ur0 = s.ur;
-  w.uz0 = s.uz;
+  hydro::BlockPool* pool = h.pool.get();
+  copy_array2d(w.r0, s.r, pool);
+  copy_array2d(w.z0, s.z, pool);
+  copy_array2d(w.ur0, s.ur, pool);
+  copy_array2d(w.uz0, s.uz, pool);
   cell_volumes(h, w.v0);
-  for (int k = 0; k < h.nmat(); ++k) w.mats[k].vol0 = s.mats[k].vol;
+  for (int k = 0; k < h.nmat(); ++k) copy_array2d(w.mats[k].vol0, s.mats[k].vol, pool);
   cell_deviators(h);
   move_nodes(h, 0.5 * dt, w.ur0, w.uz0, w.ur0, w.uz0);
   cell_volumes(h, w.v_half);
