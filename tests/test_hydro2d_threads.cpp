@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "driver_stub/hydro2d/output/cell_fields.hpp"
 #include "driver_stub/hydro2d/output/cell_values2d.hpp"
@@ -34,21 +36,27 @@ void expect_same_sums(const ver::hydro2d::Host2d& one, const ver::hydro2d::Host2
                       int threads) {
   const auto& a = one.state.balance;
   const auto& b = many.state.balance;
-  for (auto m : {&ver::hydro::Balance::mass_in, &ver::hydro::Balance::mass_out,
-                 &ver::hydro::Balance::mass_removed, &ver::hydro::Balance::energy_in,
-                 &ver::hydro::Balance::energy_out, &ver::hydro::Balance::energy_removed,
-                 &ver::hydro::Balance::boundary_work, &ver::hydro::Balance::remap_ke_loss,
-                 &ver::hydro::Balance::remap_ke_returned})
+  using B = ver::hydro::Balance;
+  const std::pair<const char*, double B::*> sums[] = {{"mass_in", &B::mass_in},
+                                                      {"mass_out", &B::mass_out},
+                                                      {"mass_removed", &B::mass_removed},
+                                                      {"energy_in", &B::energy_in},
+                                                      {"energy_out", &B::energy_out},
+                                                      {"energy_removed", &B::energy_removed},
+                                                      {"boundary_work", &B::boundary_work},
+                                                      {"remap_ke_loss", &B::remap_ke_loss},
+                                                      {"remap_ke_returned", &B::remap_ke_returned}};
+  for (const auto& [name, m] : sums)
     EXPECT_TRUE(t2::same_bits(std::vector<double>{a.*m}, std::vector<double>{b.*m}))
-        << threads << " threads: " << a.*m << " against " << b.*m;
+        << threads << " threads, " << name << ": " << a.*m << " against " << b.*m;
   const auto& ra = one.remap_totals;
   const auto& rb = many.remap_totals;
-  EXPECT_EQ(ra.cuts, rb.cuts);
-  EXPECT_EQ(ra.first_order_faces, rb.first_order_faces);
-  EXPECT_EQ(ra.discards, rb.discards);
-  EXPECT_EQ(ra.discarded_mass, rb.discarded_mass);
-  EXPECT_EQ(ra.discarded_energy, rb.discarded_energy);
-  EXPECT_EQ(ra.most_negative_loss, rb.most_negative_loss);
+  EXPECT_EQ(ra.cuts, rb.cuts) << threads << " threads";
+  EXPECT_EQ(ra.first_order_faces, rb.first_order_faces) << threads << " threads";
+  EXPECT_EQ(ra.discards, rb.discards) << threads << " threads";
+  EXPECT_EQ(ra.discarded_mass, rb.discarded_mass) << threads << " threads";
+  EXPECT_EQ(ra.discarded_energy, rb.discarded_energy) << threads << " threads";
+  EXPECT_EQ(ra.most_negative_loss, rb.most_negative_loss) << threads << " threads";
   EXPECT_EQ(one.state.counters.retries, many.state.counters.retries);
 }
 
@@ -69,16 +77,20 @@ TEST(Hydro2dThreads, ResultsAreBitForBitThoseOfOneThread) {
 
 // Eulerian mode: the remap's loops (swept volumes, partition, fluxes, the cells' update with
 // its removals and discards, the momentum sweeps, the node masses, DeBar's return) run on the
-// threads too; the state and every sum of the balance are those of one thread. A transmissive
-// side lets mass and energy out, mf_min discards traces at the interface.
+// threads too; the state and every sum of the balance are those of one thread. 40 x 56 cells:
+// 14 chunks of lines along r, 10 along z, whose partial sums are added in chunk order (summed in
+// another order, e.g. rotated by the thread count, DeBar's remap_ke_loss and remap_ke_returned
+// differ here in their last bits). A transmissive side lets mass and energy out, mf_min
+// discards traces at the interface, vf_min = 1e-3 removes slivers.
 ver::hydro2d::Host2d run_eulerian(int threads) {
-  auto s = t2::two_gases(13, 18);
+  auto s = t2::two_gases(40, 56);
   s.control.eulerian = true;
   s.control.mf_min = 1e-2;
+  s.control.vf_min = 1e-3;
   s.sides[1] = Boundary2d::kTransmissive;
   auto h = ver::hydro2d::make_host2d(s);
   ver::hydro2d::use_threads2d(h, threads);
-  ver::hydro2d::advance2d(h, 0.12);
+  ver::hydro2d::advance2d(h, 0.04);
   return h;
 }
 
@@ -88,6 +100,7 @@ TEST(Hydro2dThreads, EulerianResultsAreBitForBitThoseOfOneThread) {
   EXPECT_GT(one.remap_totals.cuts, 0);
   EXPECT_GT(one.remap_totals.discards, 0);
   EXPECT_GT(one.state.balance.mass_out, 0.0);
+  EXPECT_GT(one.state.balance.mass_removed, 0.0);
   EXPECT_NE(one.state.balance.remap_ke_loss, 0.0);
   EXPECT_NE(one.state.balance.energy_removed, 0.0);
   for (int threads : {2, 3}) {

@@ -187,6 +187,12 @@ double corner_share(const RzMesh& mesh, int i, bool right) {
 
 void remap_node_mass_rows(const State2d& s, int j0, int j1, double* mass) {
   const RzMesh& m = s.mesh;
+  // each column's left and right corner shares (corner_share), computed once per call
+  std::vector<double> share(2 * static_cast<std::size_t>(m.nr));
+  for (int i = 0; i < m.nr; ++i) {
+    share[2 * i] = corner_share(m, i, false);
+    share[2 * i + 1] = corner_share(m, i, true);
+  }
   // the cells (i - 1, j - 1), (i, j - 1), (i - 1, j), (i, j) in cell order and the node's
   // corner in each (right, left, right, left): the sum of a scatter over the cells in cell
   // order, bit for bit
@@ -200,7 +206,7 @@ void remap_node_mass_rows(const State2d& s, int j0, int j1, double* mass) {
         const int c = m.cell(ci, cj);
         double cm = 0.0;
         for (const auto& f : s.mats) cm += f.mass[c];
-        sum += cm * corner_share(m, ci, kDi[q] < 0);
+        sum += cm * share[2 * ci + (kDi[q] < 0 ? 1 : 0)];
       }
       mass[m.node(i, j)] = sum;
     }
