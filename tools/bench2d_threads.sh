@@ -66,10 +66,11 @@ for threads in (1, 2):
     t = json.load(open(os.path.join(out, f"t{threads}", "timing.json")))
     parts = ", ".join(f"{k} {v['wall_seconds']:.2f} s" for k, v in t["parts"].items())
     cycle[threads] = sum(v["wall_seconds"] for v in t["parts"].values())
-    print(f"{threads} thread(s): {t['cells']} cells, {t['cycles']} cycles, "
-          f"{t['wall_seconds']:.2f} s wall, {cycle[threads]:.2f} s in the cycle ({parts})")
-print(f"ratio 1 / 2 threads: {t1 / t2:.2f} of the run's wall time (set-up and output included), "
-      f"{cycle[1] / cycle[2]:.2f} of the cycle's (goal: at least 1.7)")
+    best = t1 if threads == 1 else t2
+    print(f"{threads} thread(s): {t['cells']} cells, {t['cycles']} cycles, best wall {best:.2f} s; "
+          f"the last run: {t['wall_seconds']:.2f} s wall, {cycle[threads]:.2f} s in the cycle ({parts})")
+print(f"ratio 1 / 2 threads: {t1 / t2:.2f} of the best runs' wall time (set-up and output included), "
+      f"{cycle[1] / cycle[2]:.2f} of the last runs' cycle (goal: at least 1.7)")
 s1 = json.load(open(os.path.join(out, "t1", "summary.json")))
 last = s1["vtk"][-1]["file"]
 same = open(os.path.join(out, "t1", last), "rb").read() == open(os.path.join(out, "t2", last), "rb").read()
