@@ -221,7 +221,10 @@ void update_lines(State2d& s, const std::vector<hydro::Material>& materials, con
 void material_sweep(State2d& s, const std::vector<hydro::Material>& materials, const Axis& axis,
                     const Remap2dOptions& options, Remap2dWork& w, bool last) {
   const int nm = static_cast<int>(materials.size());
-  std::fill(w.face_mass.begin(), w.face_mass.end(), 0.0);
+  for_line_chunks(options.pool, axis.lines(), [&](int, int l0, int l1) {
+    for (int line = l0; line < l1; ++line)  // this sweep's faces (the only ones it reads)
+      for (int p = 0; p <= axis.length(); ++p) w.face_mass[axis.face(line, p)] = 0.0;
+  });
   for (int k = 0; k < nm; ++k) fluxes(s, k, materials[k], s.mats[k], w.mats[k], axis, options, w);
   // every cell from its own sums: the lines run on the pool, each chunk summing what it
   // removes and discards, added in chunk order

@@ -206,11 +206,14 @@ bool partition_sweep(const State2d& s, const Axis& axis, const Remap2dOptions& o
                      Remap2dWork& w, Remap2dReport& report) {
   const int nm = static_cast<int>(s.mats.size());
   const std::vector<double>& dv = axis.along_r ? w.dv_r : w.dv_z;
-  for (auto& sums : w.mats) std::fill(sums.face_vol.begin(), sums.face_vol.end(), 0.0);
-  // every line writes its own faces only, so the lines run on the pool; each chunk counts
-  // into its own report, merged in chunk order (a failure: the first chunk's)
+  // every line writes its own faces only (zeroed first: the other direction's faces are not
+  // read in this sweep), so the lines run on the pool; each chunk counts into its own report,
+  // merged in chunk order (a failure: the first chunk's)
   std::vector<Remap2dReport> parts(static_cast<std::size_t>(line_chunks(axis.lines())));
   for_line_chunks(options.pool, axis.lines(), [&](int k, int l0, int l1) {
+    for (auto& sums : w.mats)
+      for (int line = l0; line < l1; ++line)
+        for (int p = 0; p <= axis.length(); ++p) sums.face_vol[axis.face(line, p)] = 0.0;
     for (int line = l0; line < l1; ++line)
       if (!partition_line(s, axis, options, w, parts[k], line)) return;
   });
