@@ -10,7 +10,9 @@
 // compaction count is the coupled Newton's steps in (theta, r), the heat count its scalar r
 // solves), fallbacks of the coupled Newton to the nested solve per 1e5 cells, failures (status
 // other than kOk; must be 0). Argument "level" 5: the full model by the nested solve alone
-// (ModelLevels::coupled = false), the previous solver, for comparison.
+// (ModelLevels::coupled = false), the previous solver, for comparison. Level 6: the full model
+// with the kinetics at the frame's entropy (VP_data FRAME = 1, ModelLevels::frame_entropy), with
+// its counters: solves per cell (entropy_iterations) and frame fallbacks to S_n per 1e5 cells.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -73,6 +75,7 @@ ModelLevels level(int index) {
   if (index == 3) l.compaction = Compaction::kEquilibrium;
   if (index == 4) l.strength = false;
   if (index == 5) l.coupled = false;
+  if (index == 6) l.frame_entropy = true;
   return l;
 }
 
@@ -88,9 +91,12 @@ void BM_UpdateBlock(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   double its[3] = {0, 0, 0}, max_its[3] = {0, 0, 0};
-  int failures = 0, fallbacks = 0;
+  int failures = 0, fallbacks = 0, frame_fallbacks = 0;
+  double solves = 0.0;
   for (const CellResult& r : out) {
     fallbacks += r.fallbacks;
+    frame_fallbacks += r.frame_fallbacks;
+    solves += r.entropy_iterations;
     const int n[3] = {r.compaction_iterations, r.heat_iterations, r.strength_iterations};
     for (int j = 0; j < 3; ++j) {
       its[j] += n[j];
@@ -105,11 +111,13 @@ void BM_UpdateBlock(benchmark::State& state) {
   }
   state.counters["failures"] = failures;
   state.counters["fallbacks_per_1e5"] = 1e5 * fallbacks / static_cast<double>(kCells);
+  state.counters["frame_fallbacks_per_1e5"] = 1e5 * frame_fallbacks / static_cast<double>(kCells);
+  state.counters["mean_solves"] = solves / kCells;
   state.counters["ns_per_cell"] = benchmark::Counter(
       static_cast<double>(kCells) * 1e-9,
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_UpdateBlock)->ArgName("level")->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UpdateBlock)->ArgName("level")->DenseRange(0, 6)->Unit(benchmark::kMillisecond);
 
 /// The memory floor: read the inputs and state of every cell, write the state and the outputs.
 void BM_StreamUpdateArrays(benchmark::State& state) {
