@@ -1,6 +1,7 @@
 #include "ep_module/update.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "common/roots.hpp"
 #include "eos_module/phases.hpp"
@@ -269,6 +270,14 @@ bool predict_strain(Frame& f, const CellInput& in, const CeIsv& isv, Deviator5& 
 
 namespace {
 
+/// Trial entropies of the frame's bracket search that may fail (update_cell) before the frame at
+/// S_n is used.
+constexpr int kMaxTrialFailures = 8;
+
+/// The largest |g| relative to |g(S_n)| at which the frame's entropy solve, converged in its
+/// bracket, is taken for a root (update_cell); its tolerance is sqrt(NTOL) = 3e-7 of it.
+constexpr double kMaxJumpShare = 1e-3;
+
 /// The strain prediction of a cell (step 0): the frame's strain at n+1 and the elastic trial.
 struct Predicted {
   Deviator5 a_trial{};
@@ -487,18 +496,48 @@ CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, cons
   const double x_tol = levels.solver.tolerance * (std::abs(S_n) + std::abs(g_n) / T_n);
   const double f_tol = std::sqrt(levels.solver.tolerance) * std::abs(g_n);
   if (!(std::abs(g_n) > T_n * x_tol)) return finish(at_n, next_n, S_n, 0);
-  // first trial: S_n + the production at S_n, where the relaxation released energy (g < 0; e is
-  // convex in S, steeply so through the gas's share, so the Newton step overshoots the root by
-  // orders of magnitude), else the Newton step; then doubling
+  // The bracket: the first trial S_n + the production at S_n where the relaxation released
+  // energy (g < 0; e is convex in S, steeply so through the gas's share, so the Newton step
+  // overshoots the root by orders of magnitude), else the Newton step. While a trial stays on
+  // S_n's side of the root the next is the secant through the last two (beyond the root where g
+  // is convex; at least twice as far from S_n as the last). A trial that fails (an EOS range or a
+  // cap: a trial entropy whose gas share overflows at chi_n) bounds the search: the next lies
+  // halfway to it (at most kMaxTrialFailures such failures).
   const double dS_n = at_n.entropy_production;
-  double step = g_n < 0.0 && dS_n > 0.0 ? std::min(dS_n, -g_n / T_n) : -g_n / T_n;
-  double S_b = S_n + step, g_b = solve_at(S_b);
-  for (int i = 0; i < kMaxBracketSteps && !failed && g_b * g_n > 0.0; ++i)
-    g_b = solve_at(S_b = S_n + (step *= 2.0));
-  if (failed || g_b * g_n > 0.0) return former();
+  const double step = g_n < 0.0 && dS_n > 0.0 ? std::min(dS_n, -g_n / T_n) : -g_n / T_n;
+  const double dir = step > 0.0 ? 1.0 : -1.0;
+  double S_a = S_n, g_a = g_n;  // the last trial on S_n's side of the root
+  double S_b = S_n + step, g_b = g_n, far = std::numeric_limits<double>::infinity();
+  int trial_failures = 0;
+  bool bracketed = false;
+  for (int i = 0; i < kMaxBracketSteps && trial_failures <= kMaxTrialFailures; ++i) {
+    g_b = solve_at(S_b);
+    if (failed) {
+      failed = false;
+      ++trial_failures;
+      far = dir * (S_b - S_n);
+      S_b = 0.5 * (S_a + S_b);
+      continue;
+    }
+    if (g_b * g_n <= 0.0) {
+      bracketed = true;
+      break;
+    }
+    const double secant = S_b - g_b * (S_b - S_a) / (g_b - g_a);
+    S_a = S_b;
+    g_a = g_b;
+    double t = std::isfinite(secant) ? dir * (secant - S_n) : 0.0;
+    t = std::max(t, 2.0 * dir * (S_a - S_n));
+    if (!(t < far)) t = 0.5 * (dir * (S_a - S_n) + far);
+    S_b = S_n + dir * t;
+  }
+  if (!bracketed) return former();
   const RootResult root =
-      brent(solve_at, S_n, S_b, g_n, g_b, x_tol, f_tol, levels.solver.max_iterations);
-  if (failed || !root.converged) return former();
+      brent(solve_at, S_a, S_b, g_a, g_b, x_tol, f_tol, levels.solver.max_iterations);
+  // a bracket closed on a jump of g is no root: where theta(S) has a fold (the root next to
+  // theta_n vanishes as S rises, theta jumps), g is discontinuous
+  if (failed || !root.converged || !(std::abs(root.f) <= kMaxJumpShare * std::abs(g_n)))
+    return former();
   if (last_S != root.x) {
     solve_at(root.x);
     if (failed) return former();
