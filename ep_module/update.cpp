@@ -423,6 +423,16 @@ CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, cons
     out.strength_iterations = pred.iterations;
     return out;
   }
+  if (!levels.frame_entropy) {
+    // FRAME = 0: one solve in the frame at S_n, none of the frame's energy condition below
+    CeIsv next = isv;
+    CellResult r = update_in_frame(f, pred, in, isv, next);
+    r.strength_iterations += pred.iterations;
+    r.entropy_iterations = 1;
+    r.S_frame = isv.S_old;
+    if (r.status == UpdateStatus::kOk) isv = next;
+    return r;
+  }
   // The frame's entropy (docs/update.md, "the entropy of the frame"): the kinetics see the
   // state at the step's end as far as the update knows the step's work. The host changes the
   // energy by the work done; the update knows it but for the viscosity: e_work(S) = e_n -
@@ -489,7 +499,6 @@ CellResult update_cell(const UpdateConstants& k, const ModelLevels& levels, cons
   if (failed) return finish(last, next, S_n, 0);
   at_n = last;
   next_n = next;
-  if (!levels.frame_entropy) return finish(at_n, next_n, S_n, 0);
   auto former = [&]() { return finish(at_n, next_n, S_n, 1); };
   const double T_n = T_last;
   if (!(T_n > 0.0)) return former();
