@@ -16,6 +16,6 @@ echo "=== tsan: the threaded tests under ThreadSanitizer"
 cmake --preset tsan
 # only the programs of the threaded tests (the preset's filter runs the tests named *Thread*)
 cmake --build --preset tsan -j "${jobs}" --target test_abi_threads test_hydro_threads \
-  test_hydro2d_threads
+  test_hydro2d_threads test_hydro2d_threads_state
 ctest --preset tsan
 echo "=== all tests passed"
