@@ -53,6 +53,9 @@ double value(const Donor& d, const double* phi, int stride, int c) {
   if (!d.second) return mid;
   const double lo = phi[static_cast<long>(stride) * (d.cell - 1) + c];
   const double hi = phi[static_cast<long>(stride) * (d.cell + 1) + c];
+  // uniform and finite (most stress and extra-variable columns, the zeros among them): the
+  // limited slope is exactly 0.0, so this is the value below without its two divisions
+  if (lo == mid && hi == mid && mid - mid == 0.0) return mid + 0.0 * d.offset;
   return mid + van_leer((mid - lo) / d.dl, (hi - mid) / d.dr) * d.offset;
 }
 
