@@ -23,6 +23,7 @@ struct MaterialScratch {
   std::vector<Run> runs;
   // remap: signed flux volume per face (cells + 1) and the extensive sums per cell
   std::vector<double> face_vol, acc_vol, acc_mass, acc_e, acc_s, acc_xv;
+  std::vector<Advect> xv_advect;  // remap: each extra variable's advection, contiguous
   void resize(int cells, int nxv);
 };
 

@@ -14,6 +14,8 @@ TimeStep choose_dt(const Hydro& h, double t_target) {
   const bool eulerian = c.mode == Mode::kEulerian;
   TimeStep best;
   best.dt = std::numeric_limits<double>::infinity();
+  const char* reason = "";  // copied into best.reason once, after the cells (no string work in
+                            // the loop)
   for (int j = 0; j < s.cells; ++j) {
     double c2 = 0.0;
     int fastest = -1;
@@ -40,9 +42,7 @@ TimeStep choose_dt(const Hydro& h, double t_target) {
       best.cell = j;
       best.material = fastest;
       const double visc = b + std::sqrt(b * b + c2) - cc;
-      best.reason = adv > std::max(cc, visc) ? "advection"
-                    : visc > cc              ? "viscosity"
-                                             : "sound speed";
+      reason = adv > std::max(cc, visc) ? "advection" : visc > cc ? "viscosity" : "sound speed";
     }
     // the cell's volume changes by at most dv_max in one step (as the 2D host's dv_max): more
     // steps where the material is compressed fast, i.e. through a front (docs/host.md 9.4)
@@ -50,11 +50,11 @@ TimeStep choose_dt(const Hydro& h, double t_target) {
       best.dt = c.dv_max * dx / std::abs(du);
       best.cell = j;
       best.material = fastest;
-      best.reason = "volume";
+      reason = "volume";
     }
   }
-  limit_step(best.dt, best.reason,
-             {s.dt_prev, c.dt_growth, c.dt_initial, c.dt_max, t_target - s.t});
+  limit_step(best.dt, reason, {s.dt_prev, c.dt_growth, c.dt_initial, c.dt_max, t_target - s.t});
+  best.reason = reason;
   return best;
 }
 

@@ -10,6 +10,7 @@ namespace ver::hydro {
 namespace {
 
 constexpr double kPure = 1.0 - 1e-9;
+constexpr double kZero6[6] = {0, 0, 0, 0, 0, 0};  // an inflow's stress deviator
 
 /// Where the values of a face flux come from.
 struct Donor {
@@ -77,13 +78,16 @@ void material_fluxes(Hydro& h) {
     const MaterialField& f = s.mats[k];
     MaterialScratch& w = h.scratch[k];
     const int nx = m.nxv();
+    w.xv_advect.resize(static_cast<std::size_t>(nx));  // no allocation after the first cycle
+    for (int r = 0; r < nx; ++r) w.xv_advect[r] = m.vars[r].advect;
+    const Advect* advect = w.xv_advect.data();
     for (int j = 0; j < n; ++j) {
       w.acc_vol[j] = f.vol[j];
       w.acc_mass[j] = f.mass[j];
       w.acc_e[j] = f.mass[j] * f.e[j];
       for (int c = 0; c < 6; ++c) w.acc_s[6 * j + c] = f.vol[j] * f.s[6 * j + c];
       for (int r = 0; r < nx; ++r) {
-        const double weight = m.vars[r].advect == Advect::kVolume ? f.vol[j] : f.mass[j];
+        const double weight = advect[r] == Advect::kVolume ? f.vol[j] : f.mass[j];
         w.acc_xv[static_cast<std::size_t>(nx) * j + r] =
             weight * f.xv[static_cast<std::size_t>(nx) * j + r];
       }
@@ -95,7 +99,6 @@ void material_fluxes(Hydro& h) {
       double rho, e;
       const double* s_ext = nullptr;
       const double* x_ext = nullptr;
-      static const double kZero6[6] = {0, 0, 0, 0, 0, 0};
       if (d.cell >= 0) {
         rho = value(d, f.rho.data(), 1, 0);
         e = value(d, f.e.data(), 1, 0);
@@ -125,7 +128,7 @@ void material_fluxes(Hydro& h) {
       }
       for (int r = 0; r < nx; ++r) {
         const double xv = x_ext ? x_ext[r] : value(d, f.xv.data(), nx, r);
-        flow(w.acc_xv, nx, r, i, n, xv * (m.vars[r].advect == Advect::kVolume ? fv : mflux));
+        flow(w.acc_xv, nx, r, i, n, xv * (advect[r] == Advect::kVolume ? fv : mflux));
       }
       // the balance: what enters or leaves the mesh
       if (i == 0 || i == n) {
@@ -181,7 +184,7 @@ void finish_materials(Hydro& h) {
       for (int c = 0; c < 6; ++c) f.s[6 * j + c] = w.acc_s[6 * j + c] / vol;
       for (int r = 0; r < nx; ++r) {
         const std::size_t at = static_cast<std::size_t>(nx) * j + r;
-        const Advect a = m.vars[r].advect;
+        const Advect a = w.xv_advect[r];          // material_fluxes filled it
         if (a == Advect::kNone && had) continue;  // keeps its value
         f.xv[at] = w.acc_xv[at] / (a == Advect::kVolume ? vol : mass);
       }
