@@ -1,9 +1,9 @@
 // The remap's discard of trace materials by mass fraction (Control2d::mf_min,
 // driver_stub/hydro2d/remap/trace_discard.hpp, docs/host2d.md "A trace by its mass fraction"):
 // the rule in one cell (volume by volume, mass and energy by mass, the cell's mass, volume and
-// energy kept), a run of two gases whose interface leaves traces (none below mf_min after any
-// cycle, energy and mass to round-off, the discards counted), the time step that skips such a
-// trace, and the restart of a run with it on bit for bit.
+// energy kept; in a cell with void the volume to the void), a run of two gases whose interface
+// leaves traces (none below mf_min after any cycle, energy and mass to round-off, the discards
+// counted), the time step that skips such a trace, and the restart of a run with it on bit for bit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -95,6 +95,46 @@ TEST(Hydro2dTraceDiscard, TheTraceGoesToTheOtherMaterialsByVolumeAndByMass) {
   const double after = a.mass[0] * a.e[0] + b.mass[0] * b.e[0];
   EXPECT_NEAR(after, energy, 1e-15 * energy);
   EXPECT_NEAR(a.mass[0] + b.mass[0], ma + mb + mt, 4e-16 * (ma + mb));
+}
+
+TEST(Hydro2dTraceDiscard, InACellWithVoidTheTraceVolumeGoesToTheVoid) {
+  // the cell of the Run3 stall (docs/buried_charge.md): 4 % of it a dense material, 0.5 % a
+  // rarefied trace (mass fraction 1e-9), the rest void; given to the dense one by volume, the
+  // trace's volume would lower its density by 12 %
+  auto h = three_gases_in_one_cell();
+  auto& st = h.state;
+  auto& a = st.mats[0];
+  auto& b = st.mats[1];
+  const auto& t = st.mats[2];
+  const double v = st.mesh.cell_volume(0, 0);
+  a.vol[0] = 0.0;
+  b.vol[0] = 0.04 * v;
+  b.mass[0] = b.rho[0] * b.vol[0];
+  auto& tv = st.mats[2];
+  tv.vol[0] = 0.005 * v;
+  tv.rho[0] = 1e-9 * b.mass[0] / tv.vol[0] / 2.0;
+  tv.mass[0] = tv.rho[0] * tv.vol[0];
+  const double rho_b = b.rho[0], mb = b.mass[0], mt = t.mass[0];
+  const double energy = mb * b.e[0] + mt * t.e[0];
+  h2::DiscardSums sums;
+  h2::discard_traces(st, h.materials, 0, 1e-9, sums);
+  ASSERT_EQ(sums.count, 1);
+  EXPECT_FALSE(t.present(0));
+  EXPECT_FALSE(a.present(0));
+  EXPECT_EQ(b.vol[0], 0.04 * v);  // the void took the trace's volume
+  EXPECT_NEAR(b.rho[0], rho_b * (1.0 + mt / mb), 1e-15 * rho_b);  // only the trace's mass
+  EXPECT_NEAR(b.mass[0], mb + mt, 4e-16 * mb);
+  EXPECT_NEAR(b.mass[0] * b.e[0], energy, 1e-15 * energy);
+  // the same cell full (b fills what the void held): the volume by volume, as before
+  tv.vol[0] = 0.005 * v;
+  b.vol[0] = v - tv.vol[0];
+  b.mass[0] = rho_b * b.vol[0];
+  b.rho[0] = rho_b;
+  tv.mass[0] = 1e-9 * b.mass[0] / 2.0;
+  tv.rho[0] = tv.mass[0] / tv.vol[0];
+  h2::discard_traces(st, h.materials, 0, 1e-9, sums);
+  EXPECT_EQ(sums.count, 2);
+  EXPECT_NEAR(b.vol[0], v, 1e-15 * v);
 }
 
 /// The two gases of the restart tests (air with a hot helium cylinder, 9 x 12 cells) in

@@ -26,6 +26,11 @@ void discard_traces(State2d& s, const std::vector<hydro::Material>& materials, i
     }
   }
   if (traces == 0 || !(m_rest > 0.0)) return;
+  // a cell that holds void (its unfilled part above 1e-12 of the cell: the mixed-cell rule's
+  // threshold, driver_stub/hydro/cycle/volume_share.cpp) gives the trace's volume to its void,
+  // so the other materials keep their densities
+  const double v_cell = s.mesh.cell_volume(c % s.mesh.nr, c / s.mesh.nr);
+  const bool to_void = v_cell - (v_rest + v_trace) > 1e-12 * v_cell;
   for (int k = 0; k < nm; ++k) {
     hydro::MaterialField& f = s.mats[k];
     if (!f.present(c)) continue;
@@ -40,7 +45,7 @@ void discard_traces(State2d& s, const std::vector<hydro::Material>& materials, i
     // the stress deviator and the extra variables are kept per volume and per mass
     const double by_mass = f.mass[c] / m_rest;
     const double energy = f.mass[c] * f.e[c] + e_trace * by_mass;
-    f.vol[c] += v_trace * (f.vol[c] / v_rest);
+    if (!to_void) f.vol[c] += v_trace * (f.vol[c] / v_rest);
     f.mass[c] += m_trace * by_mass;
     f.rho[c] = f.mass[c] / f.vol[c];
     f.e[c] = energy / f.mass[c];

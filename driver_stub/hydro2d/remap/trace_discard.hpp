@@ -2,10 +2,13 @@
 // fraction"; CTH's rule of small mass fractions in mixed cells): at the end of the remap's last
 // sweep a material whose mass in a cell is below mf_min of the cell's mass is taken out of the
 // cell, and its volume, mass and internal energy go to the cell's other materials: the volume
-// in proportion to their volumes (every one's density changes by the same factor), the mass
-// and the energy in proportion to their masses (every one's specific energy changes by the
-// same amount). The cell's mass does not change, so the node masses, the momentum and the
-// kinetic energy do not either; the internal energy is conserved to round-off.
+// in proportion to their volumes (every one's density changes by the same factor), or to the
+// cell's void when it holds void (their densities do not change: a porous solid given the
+// volume of a rarefied gas trace at its mass is below its cold curve, the EOS fails and the
+// step is cut without end, docs/buried_charge.md "The Run3 stall"), the mass and the energy
+// in proportion to their masses (every one's specific energy changes by the same amount). The
+// cell's mass does not change, so the node masses, the momentum and the kinetic energy do not
+// either; the internal energy is conserved to round-off.
 #pragma once
 
 #include <vector>
