@@ -58,33 +58,45 @@ else
   "$py" "$here/tools/buried_charge_decks.py" "${gen[@]}" --out "$out/decks" \
     --vpdata "$here/data/VP_data" > "$out/decks.txt"
 fi
-# one run: ver run with the stall watchdog (the progress lines' dt; ver run flushes each line)
+# one run: ver run with the stall watchdog (the progress lines' dt; ver run flushes each line);
+# every second the run's threads' scheduler times (/proc/PID/task/*/schedstat: on a CPU, waiting
+# for one) go to RUN_DIR.sched and the load average at the start and the end to RUN_DIR.load
 run_one() {
-  local deck=$1 run_dir=$2 log=$3 pid rc=0 dt start=$SECONDS
-  rm -f "$run_dir.stalled"
+  local deck=$1 run_dir=$2 log=$3 pid rc=0 dt start=$SECONDS n=0 load0
+  rm -f "$run_dir.stalled" "$run_dir.sched"
+  load0=$(cut -d' ' -f1 /proc/loadavg 2> /dev/null || true)
   "$ver" run "$deck" --out "$run_dir" --force --threads "$threads" > "$log" 2>&1 &
   pid=$!
-  if [ "$stall_dt" != 0 ] || [ "$max_wall" != 0 ]; then
-    while kill -0 "$pid" 2> /dev/null; do
-      sleep 5
-      dt=$(awk '$1 == "cycle" && $7 == "dt" { d = $9 } END { print d }' "$log")
-      if [ "$stall_dt" != 0 ] && [ -n "$dt" ] &&
-        awk -v d="$dt" -v s="$stall_dt" 'BEGIN { exit !(d + 0 < s + 0) }'; then
-        echo "dt = $dt s < $stall_dt s" > "$run_dir.stalled"
-      elif [ "$max_wall" != 0 ] && [ $((SECONDS - start)) -gt "$max_wall" ]; then
-        echo "wall time over $max_wall s" > "$run_dir.stalled"
-      else
-        continue
-      fi
-      kill -INT "$pid" 2> /dev/null || true
-      break
-    done
-  fi
+  while kill -0 "$pid" 2> /dev/null; do
+    sleep 1
+    n=$((n + 1))
+    cat /proc/"$pid"/task/*/schedstat 2> /dev/null |
+      awk '{ c += $1; w += $2 } END { if (NR) printf "%.3f %.3f\n", c / 1e9, w / 1e9 }' \
+        > "$run_dir.sched.new" && [ -s "$run_dir.sched.new" ] && mv "$run_dir.sched.new" "$run_dir.sched"
+    [ "$stall_dt" != 0 ] || [ "$max_wall" != 0 ] || continue
+    [ $((n % 5)) = 0 ] || continue
+    dt=$(awk '$1 == "cycle" && $7 == "dt" { d = $9 } END { print d }' "$log")
+    if [ "$stall_dt" != 0 ] && [ -n "$dt" ] &&
+      awk -v d="$dt" -v s="$stall_dt" 'BEGIN { exit !(d + 0 < s + 0) }'; then
+      echo "dt = $dt s < $stall_dt s" > "$run_dir.stalled"
+    elif [ "$max_wall" != 0 ] && [ $((SECONDS - start)) -gt "$max_wall" ]; then
+      echo "wall time over $max_wall s" > "$run_dir.stalled"
+    else
+      continue
+    fi
+    kill -INT "$pid" 2> /dev/null || true
+    break
+  done
+  rm -f "$run_dir.sched.new"
+  echo "$load0 $(cut -d' ' -f1 /proc/loadavg 2> /dev/null || true)" > "$run_dir.load"
   wait "$pid" || rc=$?
   return "$rc"
 }
 runs_csv="$out/runs.csv"
-echo "run,status,t_us,cells,cycles,wall_s,cpu_s,cell_updates_per_wall_s,cell_updates_per_cpu_s,energy_error,mass_change,steps_cut,dt_min_s" > "$runs_csv"
+# the session's autogroup nice (`echo N > /proc/$$/autogroup`): with other sessions busy, a
+# group at nice 10 gets a few per cent of a core (docs/buried_charge.md, "Wall against CPU")
+autogroup_nice=$(awk '{ print $3 }' /proc/self/autogroup 2> /dev/null || true)
+echo "run,status,t_us,cells,cycles,wall_s,cpu_s,cell_updates_per_wall_s,cell_updates_per_cpu_s,energy_error,mass_change,steps_cut,dt_min_s,threads,autogroup_nice,load_start,load_end,thread_cpu_s,runqueue_wait_s" > "$runs_csv"
 failures=0
 table="$out/ejecta_table.csv"
 echo "run,t_us,height_cm,base_width_cm,width_third_cm,width_two_thirds_cm,mass_height_cm,mass_base_width_cm,mass_width_third_cm,mass_width_two_thirds_cm,wall_s,cycles" > "$table"
@@ -105,9 +117,9 @@ while read -r deck; do
       [ "$keep_going" = 1 ] && [ -f "$run_dir/timing.json" ] || exit 1
     fi
   fi
-  "$py" - "$run_dir" "$out/$name.time" "$name" >> "$runs_csv" <<'PY'
+  "$py" - "$run_dir" "$out/$name.time" "$name" "$autogroup_nice" >> "$runs_csv" <<'PY'
 import json, os, sys
-d, timef, name = sys.argv[1:4]
+d, timef, name, nice = sys.argv[1:5]
 s = json.load(open(os.path.join(d, "summary.json")))
 w = json.load(open(os.path.join(d, "timing.json")))
 status = s["status"].split(":")[0]
@@ -119,10 +131,20 @@ if os.path.exists(timef):
     f = open(timef).read().split()
     cpu = f"{float(f[1]) + float(f[2]):.1f}" if len(f) >= 3 else ""
 upd = w["cells"] * w["cycles"]
+
+
+def extra(path, n):
+    """n numbers of RUN_DIR.load (load average at the start, the end) or RUN_DIR.sched (the
+    threads' seconds on a CPU and waiting for one, last sampled), blanks when absent"""
+    f = open(path).read().split() if os.path.exists(path) else []
+    return ",".join(f[:n] if len(f) >= n else [""] * n)
+
+
 rate_cpu = f"{upd / float(cpu):.3g}" if cpu else ""
 print(f"{name},{status},{1e6 * s['t']:.2f},{w['cells']},{w['cycles']},{w['wall_seconds']:.1f},{cpu},"
       f"{w['cell_updates_per_second']:.3g},{rate_cpu},{s['energy']['relative_error']:.2g},"
-      f"{s['mass']['relative_change']:.2g},{s['retries']},{s['dt_min']:.2g}")
+      f"{s['mass']['relative_change']:.2g},{s['retries']},{s['dt_min']:.2g},{w['threads']},{nice},"
+      f"{extra(d + '.load', 2)},{extra(d + '.sched', 2)}")
 PY
   wall=$("$py" -c "import json,sys; print('%.1f' % json.load(open(sys.argv[1]))['wall_seconds'])" "$run_dir/timing.json")
   "$ver" ejecta "$run_dir" > "$out/$name.ejecta.log"

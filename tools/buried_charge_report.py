@@ -8,6 +8,7 @@ tools/buried-charge.sh (their runs.csv and every run's ejecta.csv).
         --cells 1,0.5,0.3333
     /usr/bin/python3 tools/buried_charge_report.py csv OUT [OUT ...] > table.csv
     /usr/bin/python3 tools/buried_charge_report.py silhouette RUN_DIR [--level 0.05]
+    /usr/bin/python3 tools/buried_charge_report.py dome RUN_DIR [RUN_DIR ...] > dome.csv
 
 `runs`: one markdown row per run of runs.csv. `table2`: the report's Table 2 (Bergeron, Walker
 and Coffey 1998) side by side with each run's numbers at the shot's time, both contours (the
@@ -22,6 +23,12 @@ cmd_ejecta_shape.cpp, repeated here: the highest crossing per column scanning do
 between cell centres, the base at half a cell above the surface), a low level standing for
 what an X-ray shadow sees where the dome has broken into fragments whose cells hold less than
 half sand; it checks itself first: at level 0.5 it must give ejecta.csv's outer numbers.
+`dome`: where the ejected sand's mass is and how dense it is (the report's Fig 21 reading of its
+Run6), from each edit's cells_NNNN.csv: the sand in the cells whose centres are above the initial
+surface, its mass, its mass-weighted own density and gas fraction theta (TET), the mass fractions
+below the initial density rho0 (distended) and below 1.4 g/cm3, the share of the mass in the lower
+half of the outer contour's height (ejecta.csv) and the sand's partial density (vf rho) averaged by
+volume over the lower and the upper half, and the sand's lowest pressure there.
 """
 import argparse
 import csv
@@ -241,9 +248,76 @@ def cmd_silhouette(run_dir, level):
         w.writerow([t, level] + (["nan"] * 4 if s_ is None else [f"{v:.4g}" for v in s_]))
 
 
+def read_cells(path):
+    """(t s, column name -> list of floats) of one cells_NNNN.csv."""
+    with open(path) as f:
+        t = float(f.readline().split("t = ")[1].split()[0])
+        rows = [line for line in f if not line.startswith("#")]
+    cols = {}
+    for r in csv.DictReader(rows):
+        for k, v in r.items():
+            cols.setdefault(k, []).append(float(v))
+    return t, cols
+
+
+def cmd_dome(run_dirs_, rho0=1.57):
+    w = csv.writer(sys.stdout, lineterminator="\n")
+    w.writerow(["run", "t_us", "height_cm", "sand_mass_g", "rho_mean_g_cm3", "theta_mean",
+                "mass_below_rho0", "mass_below_1.4", "mass_lower_half", "partial_rho_lower_g_cm3",
+                "partial_rho_upper_g_cm3", "p_min_dyn_cm2"])
+    for run_dir in run_dirs_:
+        with open(os.path.join(run_dir, "ejecta.csv")) as f:
+            head = f.readline()
+        surface = float(head.split("surface z = ")[1].split()[0])
+        material = head.split("material ")[1].split(",")[0]
+        heights = {round(float(r["t_us"]), 1): num(r["height_cm"]) for r in read_ejecta(run_dir)}
+        files = sorted(n for n in os.listdir(run_dir) if n.startswith("cells_"))
+        for name in files:
+            t, c = read_cells(os.path.join(run_dir, name))
+            t_us = round(1e6 * t, 1)
+            if t_us not in heights:
+                continue
+            rs, zs = sorted(set(c["r"])), sorted(set(c["z"]))
+            dr, dz = rs[1] - rs[0], zs[1] - zs[0]
+            hgt = heights[t_us]
+            m_tot = m_rho = m_th = m_lo = m_1p4 = m_low = 0.0
+            v_low = v_up = pm_low = pm_up = 0.0
+            p_min = math.inf
+            for k in range(len(c["r"])):
+                vf, zz = c["vf_" + material][k], c["z"][k]
+                if zz <= surface or vf <= 0.0:
+                    continue
+                vol = 2.0 * math.pi * c["r"][k] * dr * dz
+                rho = c["rho_" + material][k]
+                m = vf * rho * vol
+                m_tot += m
+                m_rho += m * rho
+                m_th += m * c["TET_" + material][k]
+                m_lo += m if rho < rho0 else 0.0
+                m_1p4 += m if rho < 1.4 else 0.0
+                p_min = min(p_min, c["p_" + material][k])
+                if hgt is None:
+                    continue
+                if zz - surface < 0.5 * hgt:
+                    m_low += m
+                    v_low += vol
+                    pm_low += m
+                elif zz - surface < hgt:
+                    v_up += vol
+                    pm_up += m
+            if m_tot == 0.0:
+                continue
+            f = lambda x: f"{x:.4g}"
+            w.writerow([os.path.basename(run_dir.rstrip("/")), t_us, "nan" if hgt is None else hgt,
+                        f(m_tot), f(m_rho / m_tot), f(m_th / m_tot), f(m_lo / m_tot),
+                        f(m_1p4 / m_tot), "nan" if hgt is None else f(m_low / m_tot),
+                        f(pm_low / v_low) if v_low else "nan", f(pm_up / v_up) if v_up else "nan",
+                        f(p_min)])
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("what", choices=["runs", "table2", "converge", "csv", "silhouette"])
+    ap.add_argument("what", choices=["runs", "table2", "converge", "csv", "silhouette", "dome"])
     ap.add_argument("folders", nargs="+")
     ap.add_argument("--cells", default="1,0.5,0.3333333333", help="converge: dz of the meshes")
     ap.add_argument("--level", type=float, default=0.05, help="silhouette: the vf level")
@@ -259,6 +333,8 @@ def main():
         if len(a.folders) != len(a.cells.split(",")):
             sys.exit("buried_charge_report.py converge: one RUN_DIR per --cells entry")
         cmd_converge(a.folders, a.cells)
+    elif a.what == "dome":
+        cmd_dome(a.folders)
     elif a.what == "silhouette":
         for f in a.folders:
             cmd_silhouette(f, a.level)
