@@ -5,7 +5,7 @@ the axis, with the two contours of `ver ejecta` (docs/buried_charge.md section 3
 them and the X-ray shots' numbers of Table 2 at the same time marked.
 
     /usr/bin/python3 tools/plot_ejecta.py RUN_DIR [--times 100.8,125.9] [--out-dir DIR]
-        [--prefix NAME] [--half 20] [--dpi 80]
+        [--prefix NAME] [--half 20] [--dpi 80] [--own]
 
 RUN_DIR is a 2D Eulerian `ver run` folder (run.pvd, its .vtr files) on which `ver ejecta` has
 written ejecta.csv (the surface, the mass level per time). One PNG per chosen output time,
@@ -13,7 +13,9 @@ DIR/NAME_TTTus.png. The outer contour: the sand's volume fraction at 0.5 (white 
 mass-bearing contour: the partial density at the level holding 90 % of the ejected sand mass
 (ejecta.csv's mass_level_g_cm3; red line); the Table 2 shots of that time (a run's depth from
 its run number in the folder name, Run1-4: 8 cm, Run6-9: 3 cm): their bubble height on the axis
-(a cross) and base width at the surface (bars) on the right half.
+(a cross) and base width at the surface (bars) on the right half. --own: the right panel shows the
+sand's own density rho_sand (linear, 1 to 1.8 g/cm3; blank where vf < 0.05) instead of the
+partial density: where the sand is distended (below its initial 1.57) or compacted.
 """
 import argparse
 import csv
@@ -59,7 +61,7 @@ def shots_at(run_dir, t_us):
     return [(s, v) for s, v in report.TABLE2.items() if v[1] == dob and abs(v[0] - t_us) < 0.05]
 
 
-def draw(edit, row, surface, material, shots, half, out, dpi, title):
+def draw(edit, row, surface, material, shots, half, out, dpi, title, own=False):
     r = edit.R[0, :]
     z = edit.Z[:, 0]
     rc, zc = 0.5 * (r[:-1] + r[1:]), 0.5 * (z[:-1] + z[1:])
@@ -68,8 +70,12 @@ def draw(edit, row, surface, material, shots, half, out, dpi, title):
     rho_bar = vf * edit.fields["rho_" + material]
     level = float(row["mass_level_g_cm3"])
     fig, axes = plt.subplots(1, 2, figsize=(9.0, 4.3), constrained_layout=True)
-    norm = mcolors.LogNorm(vmin=1e-3, vmax=2.5)
-    dens = np.clip(rho_bar, 1e-3, None)
+    if own:
+        norm = mcolors.Normalize(vmin=1.0, vmax=1.8)
+        dens = np.ma.masked_where(vf < 0.05, edit.fields["rho_" + material])
+    else:
+        norm = mcolors.LogNorm(vmin=1e-3, vmax=2.5)
+        dens = np.clip(rho_bar, 1e-3, None)
     for side in (1.0, -1.0):
         ext = [side * r[0], side * r[-1], z[0], z[-1]]  # the uniform mesh: one image per half
         axes[0].imshow(rgb, origin="lower", extent=ext, interpolation="nearest", aspect="auto")
@@ -93,7 +99,8 @@ def draw(edit, row, surface, material, shots, half, out, dpi, title):
                     label=f"shot {shot}")
     axes[0].set_ylabel("z, cm")
     axes[0].set_title("materials (white: sand vf 0.5, red: 90 % mass)", fontsize=9)
-    axes[1].set_title(f"sand partial density, g/cm3 (90 % mass level {level:.3g})", fontsize=9)
+    axes[1].set_title("sand's own density, g/cm3 (vf >= 0.05)" if own else
+                      f"sand partial density, g/cm3 (90 % mass level {level:.3g})", fontsize=9)
     if shots:
         axes[1].legend(loc="upper right", fontsize=7)
     fig.colorbar(pm, ax=axes[1], shrink=0.8)
@@ -111,6 +118,7 @@ def main():
     ap.add_argument("--prefix", default=None, help="file name prefix (default: the folder's)")
     ap.add_argument("--half", type=float, default=20.0, help="half the window, cm (20)")
     ap.add_argument("--dpi", type=int, default=80)
+    ap.add_argument("--own", action="store_true", help="the sand's own density, not vf * rho")
     a = ap.parse_args()
     surface, material, rows = ejecta_rows(a.run_dir)
     edits = load("plot_run2d").read_vtk_edits(a.run_dir, "run")
@@ -126,7 +134,8 @@ def main():
         if abs(float(row["t_us"]) - t_us) > 0.05 or math.isnan(float(row["mass_level_g_cm3"])):
             continue
         out = os.path.join(out_dir, f"{prefix}_{t_us:.1f}us.png")
-        draw(edit, row, surface, material, shots_at(a.run_dir, t_us), a.half, out, a.dpi, prefix)
+        draw(edit, row, surface, material, shots_at(a.run_dir, t_us), a.half, out, a.dpi, prefix,
+             a.own)
         print(out, os.path.getsize(out))
 
 
