@@ -12,7 +12,9 @@
 # --stall-dt S: a run whose progress line shows dt < S s is interrupted (SIGINT: a restart dump)
 # and counted as stalled, so is a run past --max-wall S seconds of wall time; --keep-going: a run that fails or stalls does not stop the set (the
 # edits it wrote are extracted). Per run, OUT/runs.csv: status, time reached, cycles, wall and
-# CPU seconds, cell updates per second, energy balance, mass change, steps cut, smallest step.
+# CPU seconds, cell updates per second, energy balance, mass change, steps cut, smallest step,
+# threads, the session's autogroup nice, the load average at the start and the end, and the
+# threads' seconds on a CPU and waiting for one (what a wall time above the CPU time waited for).
 # --decks DIR: run the decks DIR/*.in as they are (variants written by hand or by another tool)
 # instead of writing them with tools/buried_charge_decks.py. --no-png: no snapshots (they cost
 # about as much CPU as a 1 cm run; tools/plot_ejecta.py draws the observation window).
